@@ -100,6 +100,14 @@ brdf_inst_finish(brdf_inst *b, err_rec *e)
 	return ERR_OK;
 }
 
+int
+brdf_isotropic(const brdf_inst *b)
+{
+	const brdf_model *m = b->model;
+
+	return !m->anisotropic || b->p[m->roughness] == b->p[m->roughness + 1];
+}
+
 double
 brdf_spec(const brdf_inst *b, vec3 l, vec3 v)
 {

@@ -14,6 +14,8 @@
  *
  * Directions are unit vectors in the local frame: normal +z, tangent +x
  * (the anisotropic alpha_x axis), l toward the light, v toward the viewer.
+ * Every lobe is unchanged when l and v are mirrored together across the
+ * xz or the yz plane (the meter halves its work on that symmetry).
  */
 #ifndef GONIO_BRDF_H
 #define GONIO_BRDF_H
@@ -45,6 +47,8 @@ typedef struct brdf_model {
 	int mirror_lobe;        /* lobe symmetric about the mirror direction
 				   (phong); otherwise a half-vector lobe,
 				   narrower by cos(theta) out of the plane */
+	int anisotropic;        /* params[roughness] and the next one are the
+				   widths along x and y; equal: isotropic */
 	/* Specular lobe f(p; l, v) in 1/sr, 0 below the horizon. */
 	double (*lobe)(const double *p, vec3 l, vec3 v);
 	/* Angular standard deviation (radians) of the reflected lobe about
@@ -82,6 +86,9 @@ void brdf_inst_init(brdf_inst *b, const brdf_model *m);
 void brdf_inst_set(brdf_inst *b, int i, double value);
 /* Resolve same_as defaults and check every range; names the culprit. */
 int brdf_inst_finish(brdf_inst *b, err_rec *e);
+
+/* 1 when the lobe is symmetric under rotations about the normal. */
+int brdf_isotropic(const brdf_inst *b);
 
 /* Specular lobe f times s (no colour): the part the meter scales by
  * Fresnel when the model has none. */

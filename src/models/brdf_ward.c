@@ -147,6 +147,7 @@ const brdf_model brdf_ward = {
 	.summary = "Ward 1992: exp(-tan^2/a^2) / (4 pi a^2 sqrt(cos_i cos_o))",
 	.nparams = 2, .params = WARD_PARAMS,
 	.has_lobe = 1, .roughness = 0, .roughness_up = 1, .spec_default = 0.05,
+	.anisotropic = 1,
 	.lobe = ward1992_lobe, .width = ward_width,
 	.sample = ward_sample, .pdf = ward_pdf,
 };
@@ -156,6 +157,7 @@ const brdf_model brdf_ward_duer = {
 	.summary = "Ward-Duer 2006: exp(-tan^2/a^2) / (4 pi a^2 cos_i cos_o)",
 	.nparams = 2, .params = WARD_PARAMS,
 	.has_lobe = 1, .roughness = 0, .roughness_up = 1, .spec_default = 0.05,
+	.anisotropic = 1,
 	.lobe = ward_duer_lobe, .width = ward_width,
 	.sample = ward_sample, .pdf = ward_pdf,
 };
@@ -166,6 +168,7 @@ const brdf_model brdf_ward_gmd = {
 		"(h.h) exp(..) / (pi a^2 (h.n)^4)",
 	.nparams = 2, .params = WARD_PARAMS,
 	.has_lobe = 1, .roughness = 0, .roughness_up = 1, .spec_default = 0.05,
+	.anisotropic = 1,
 	.lobe = ward_gmd_lobe, .width = ward_width,
 	.sample = ward_sample, .pdf = ward_pdf,
 };

@@ -97,6 +97,49 @@ test_reciprocity(void **state)
 	}
 }
 
+/* Mirroring l and v together across the xz or yz plane leaves every lobe
+ * unchanged (brdf.h); isotropic lobes are unchanged by any rotation about
+ * the normal, and an anisotropic Ward lobe says it is not isotropic. */
+static vec3
+rotate_z(vec3 d, double a)
+{
+	return v3(d.x * cos(a) - d.y * sin(a), d.x * sin(a) + d.y * cos(a), d.z);
+}
+
+static void
+test_mirror_symmetry(void **state)
+{
+	unsigned long long s = 777;
+	int i, k;
+
+	(void)state;
+	for (i = 0; i < brdf_count(); i++) {
+		brdf_inst b = make(brdf_at(i)->name, NULL, 0);
+
+		if (b.model->nparams > 0)
+			brdf_inst_set(&b, b.model->roughness,
+				strcmp(b.model->name, "phong") == 0 ? 40.0 : 0.3);
+		if (brdf_param_index(b.model, "alpha_y") >= 0) {
+			brdf_inst_set(&b, 1, 0.3);
+			assert_true(brdf_isotropic(&b));
+			brdf_inst_set(&b, 1, 0.1);
+			assert_false(brdf_isotropic(&b));
+		}
+		for (k = 0; k < 200; k++) {
+			vec3 l = random_dir(&s), v = random_dir(&s);
+			double f = brdf_spec(&b, l, v), a = 2.0 * NUM_PI * uniform(&s);
+
+			assert_close(brdf_spec(&b, v3(l.x, -l.y, l.z),
+			    v3(v.x, -v.y, v.z)), f, 1e-300, 1e-12);
+			assert_close(brdf_spec(&b, v3(-l.x, l.y, l.z),
+			    v3(-v.x, v.y, v.z)), f, 1e-300, 1e-12);
+			if (brdf_isotropic(&b))
+				assert_close(brdf_spec(&b, rotate_z(l, a),
+				    rotate_z(v, a)), f, 1e-300, 1e-10);
+		}
+	}
+}
+
 /* ---- hemisphere integrals ----------------------------------------------
  * Directional albedo a(v) = int f(l, v) cos(l) dw_l.  A narrow lobe is
  * integrated in gnomonic coordinates about the mirror direction over
@@ -315,6 +358,7 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_registry),
 		cmocka_unit_test(test_reciprocity),
+		cmocka_unit_test(test_mirror_symmetry),
 		cmocka_unit_test(test_narrow_lobe_albedo),
 		cmocka_unit_test(test_energy_bound),
 		cmocka_unit_test(test_sampling),
