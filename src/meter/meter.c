@@ -14,13 +14,19 @@
  * integral is split and mapped the same way where the mirror point
  * crosses a receptor edge (the outer integrand steps there), and the
  * aperture with fewer such steps is integrated outside (the flux is
- * symmetric).  Horizons lie on cell boundaries.  The standard's flux is
+ * symmetric).  When the sample is symmetric about the plane of incidence
+ * (an isotropic lobe, or an anisotropic one turned by a multiple of 90
+ * degrees), so is the outer integrand: its map is odd about the plane,
+ * each inner integral serves its mirrored point too, and on the plane
+ * itself the inner integral covers half the aperture.  Horizons lie on
+ * cell boundaries.  The standard's flux is
  * integrated over the exact preimage of the receptor under the mirror
  * map, never as an indicator function.
  */
 #include "meter.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -166,6 +172,74 @@ mirror_about(vec3 n, vec3 d)
 
 /* ---- the sample flux -------------------------------------------------- */
 
+/* Inner integrals already done, by outer point (ux, |uy|): a mirrored
+ * point reuses its partner's.  Open addressing, at most half full. */
+typedef struct memo_entry {
+	double ux, uy, val, err;
+	int used;
+} memo_entry;
+
+typedef struct outer_memo {
+	memo_entry *slot;
+	size_t cap, n;          /* cap is 0 or a power of two */
+} outer_memo;
+
+static size_t
+memo_hash(double ux, double uy, size_t cap)
+{
+	uint64_t a, b;
+
+	memcpy(&a, &ux, sizeof a);
+	memcpy(&b, &uy, sizeof b);
+	a = (a ^ (b * 0x9e3779b97f4a7c15u)) * 0xbf58476d1ce4e5b9u;
+	return (size_t)(a ^ (a >> 31)) & (cap - 1);
+}
+
+static const memo_entry *
+memo_find(const outer_memo *m, double ux, double uy)
+{
+	size_t i;
+
+	if (m->cap == 0)
+		return NULL;
+	for (i = memo_hash(ux, uy, m->cap); m->slot[i].used;
+	    i = (i + 1) & (m->cap - 1))
+		if (m->slot[i].ux == ux && m->slot[i].uy == uy)
+			return &m->slot[i];
+	return NULL;
+}
+
+/* Remember a result; silently forgets when memory runs out (the memo
+ * only saves work). */
+static void
+memo_put(outer_memo *m, double ux, double uy, double val, double err)
+{
+	size_t i;
+
+	if (2 * (m->n + 1) > m->cap) {
+		size_t cap = m->cap ? 2 * m->cap : 256, k;
+		memo_entry *old = m->slot, *slot = calloc(cap, sizeof *slot);
+
+		if (slot == NULL)
+			return;
+		m->slot = slot;
+		for (k = 0; k < m->cap; k++)
+			if (old[k].used) {
+				for (i = memo_hash(old[k].ux, old[k].uy, cap);
+				    slot[i].used; i = (i + 1) & (cap - 1))
+					;
+				slot[i] = old[k];
+			}
+		free(old);
+		m->cap = cap;
+	}
+	for (i = memo_hash(ux, uy, m->cap); m->slot[i].used;
+	    i = (i + 1) & (m->cap - 1))
+		;
+	m->slot[i] = (memo_entry){ ux, uy, val, err, 1 };
+	m->n++;
+}
+
 typedef struct flux_ctx {
 	const brdf_inst *b;
 	double ks;              /* luminance of s S times the Fresnel scale */
@@ -176,7 +250,7 @@ typedef struct flux_ctx {
 	double rec_horizon;     /* receptor x of the horizon, or NaN */
 	cub_work *inner;
 	cub_opts inner_opts;
-	cub_rect cells[MAP_MAX_SEGS * MAP_MAX_SEGS];
+	cub_rect cells[MAP_MAX_EDGES * MAP_MAX_EDGES];
 	long inner_cap;         /* budget of one inner integral */
 	long used, budget;      /* evaluations so far, and allowed */
 	int budget_hit;         /* an inner integral stopped on its budget */
@@ -188,32 +262,35 @@ typedef struct flux_ctx {
 	int inner_rc;
 	err_rec *e;
 	int swapped;            /* the receptor is integrated outside */
+	int symmetric;          /* about the plane of incidence (y = 0) */
+	int inner_half;         /* the current inner integral covers y >= 0 */
+	double inner_abs;       /* absolute tolerance of a whole inner integral */
+	outer_memo memo;
 	double diffuse, diffuse_err;    /* the diffuse part, integrated apart */
 	long diffuse_evals;
 } flux_ctx;
+
+static void
+flux_ctx_free(flux_ctx *c)
+{
+	free(c->memo.slot);
+	free(c);
+}
 
 /* Tensor-product cells of two maps; returns their number. */
 static size_t
 map_cells(const axis_map *mx, const axis_map *my, cub_rect *cells,
 	cub_rect *dom)
 {
-	size_t n = 0;
-	int i, j;
+	double ux[MAP_MAX_EDGES], uy[MAP_MAX_EDGES];
+	int nx = axis_map_edges(mx, ux), ny = axis_map_edges(my, uy);
 
-	for (i = 0; i < mx->n; i++)
-		for (j = 0; j < my->n; j++) {
-			cub_rect *r = &cells[n++];
-
-			r->lo[0] = mx->seg[i].u0;
-			r->hi[0] = mx->seg[i].u1;
-			r->lo[1] = my->seg[j].u0;
-			r->hi[1] = my->seg[j].u1;
-		}
-	dom->lo[0] = mx->seg[0].u0;
-	dom->hi[0] = mx->seg[mx->n - 1].u1;
-	dom->lo[1] = my->seg[0].u0;
-	dom->hi[1] = my->seg[my->n - 1].u1;
-	return n;
+	dom->lo[0] = ux[0];
+	dom->hi[0] = ux[nx - 1];
+	dom->lo[1] = uy[0];
+	dom->hi[1] = uy[ny - 1];
+	return (size_t)cub_grid(ux, (size_t)nx, uy, (size_t)ny, cells,
+		MAP_MAX_EDGES * MAP_MAX_EDGES);
 }
 
 static int
@@ -243,7 +320,8 @@ inner_integrand(const double *x, void *vctx, unsigned fdim, double *fval,
 /*
  * Receptor maps for the current source point: both axes mapped about the
  * mirror point (which may lie outside the receptor), with cells split at
- * it, at the ends of the lobe's core and at the horizon.
+ * it, at the ends of the lobe's core and at the horizon; y from 0 only
+ * when the inner integral is symmetric about the plane of incidence.
  */
 /* The lobe's deviations about the mirror point in the receptor plane,
  * across x and y, for a source point of cosine cos_s: a half-vector lobe
@@ -270,7 +348,7 @@ inner_cells(flux_ctx *c, double cos_s, cub_rect *dom)
 		nf = 1;
 	}
 	for (k = 0; k < 2; k++) {
-		double cuts[4];
+		double cuts[4], lo = k == 1 && c->inner_half ? 0.0 : -h[k];
 		int nc = 0;
 
 		if (k == 0)
@@ -282,9 +360,9 @@ inner_cells(flux_ctx *c, double cos_s, cub_rect *dom)
 			cuts[nc++] = m[k];
 			cuts[nc++] = m[k] - METER_MAP_CUT * w[k];
 			cuts[nc++] = m[k] + METER_MAP_CUT * w[k];
-			axis_map_build(&c->map[k], -h[k], h[k], cuts, nc, &f, 1);
+			axis_map_build(&c->map[k], lo, h[k], cuts, nc, &f, 1);
 		} else {
-			axis_map_build(&c->map[k], -h[k], h[k], cuts, nc, NULL, 0);
+			axis_map_build(&c->map[k], lo, h[k], cuts, nc, NULL, 0);
 		}
 	}
 	return map_cells(&c->map[0], &c->map[1], c->cells, dom);
@@ -311,6 +389,10 @@ inner_flux(flux_ctx *c, double px, double py, double *jac, double *cos_s,
 		return 0;
 	c->s_local = to_local(&c->frame, c->s_world);
 	left = c->budget - c->used;
+	/* a source point on the plane of symmetry sees a symmetric lobe */
+	c->inner_half = c->symmetric && c->s_world.y == 0.0;
+	c->inner_opts.abs_tol = c->inner_half ? 0.5 * c->inner_abs :
+		c->inner_abs;
 	c->inner_opts.n_initial = inner_cells(c, *cos_s, &dom);
 	c->inner_opts.initial = c->cells;
 	c->inner_opts.max_evals = left < c->inner_cap ? left : c->inner_cap;
@@ -325,6 +407,10 @@ inner_flux(flux_ctx *c, double px, double py, double *jac, double *cos_s,
 	c->used += res->evals;
 	if (res->status == CUB_BUDGET)
 		c->budget_hit = 1;
+	if (c->inner_half) {
+		res->val[0] *= 2.0;
+		res->err[0] *= 2.0;
+	}
 	return 0;
 }
 
@@ -338,18 +424,29 @@ outer_integrand(const double *x, void *vctx, unsigned fdim, double *fval,
 	int rc;
 
 	(void)fdim;
+	if (c->symmetric) {
+		const memo_entry *m = memo_find(&c->memo, x[0], fabs(x[1]));
+
+		if (m != NULL) {
+			fval[0] = m->val;
+			ferr[0] = m->err;
+			return 0;
+		}
+	}
 	px = axis_map_x(&c->src_map[0], x[0], &dx);
 	py = axis_map_x(&c->src_map[1], x[1], &dy);
 	rc = inner_flux(c, px, py, &jac, &cos_s, &res);
 	if (rc != 0)
 		return rc;
 	if (cos_s <= 0.0) {
-		fval[0] = 0.0;
-		return 0;
+		fval[0] = ferr[0] = 0.0;
+	} else {
+		jac *= dx * dy;
+		fval[0] = cos_s * jac * res.val[0];
+		ferr[0] = cos_s * jac * res.err[0];
 	}
-	jac *= dx * dy;
-	fval[0] = cos_s * jac * res.val[0];
-	ferr[0] = cos_s * jac * res.err[0];
+	if (c->symmetric)
+		memo_put(&c->memo, x[0], fabs(x[1]), fval[0], ferr[0]);
 	return 0;
 }
 
@@ -481,6 +578,9 @@ flux_prepare(flux_ctx *c, const meter_geom *g, double offset,
 	c->src = aperture_at(-g->theta, g->src);
 	c->rec = aperture_at(g->theta - offset, g->rec);
 	c->frame = sample_frame_of(g);
+	/* the apertures lie across the plane of incidence and the tilt is
+	 * in it; every lobe is even in x and in y (brdf.h) */
+	c->symmetric = brdf_isotropic(b) || fmod(g->rotation, 90.0) == 0.0;
 	/* The flux is symmetric in source and receptor (the models are
 	 * reciprocal).  Integrate outside over the aperture that sees fewer
 	 * mirror-edge steps: the source for D523 (its image fits in the
@@ -526,7 +626,7 @@ flux_prepare(flux_ctx *c, const meter_geom *g, double offset,
 	/* the outer integral weighs inner values by about the source's
 	 * projected solid angle */
 	sw = kd > 0.0 ? ps : 4.0 * c->src.hx * c->src.hy * fmax(c->src.c.z, 1e-3);
-	c->inner_opts.abs_tol = METER_INNER_FRACTION * *abs_flux / sw;
+	c->inner_abs = METER_INNER_FRACTION * *abs_flux / sw;
 
 	/* Source maps: the horizon, and the lines where the mirror point of
 	 * the source point crosses a receptor edge -- there the outer
@@ -568,7 +668,11 @@ flux_prepare(flux_ctx *c, const meter_geom *g, double offset,
 		if (nfy == 2)
 			cy[ncy++] = 0.5 * (fy[0].c + fy[1].c);
 		axis_map_build(&c->src_map[0], -h[0], h[0], cx, ncx, fx, nfx);
-		axis_map_build(&c->src_map[1], -h[1], h[1], cy, ncy, fy, nfy);
+		if (c->symmetric)
+			axis_map_build_odd(&c->src_map[1], h[1], cy, ncy, fy, nfy);
+		else
+			axis_map_build(&c->src_map[1], -h[1], h[1], cy, ncy, fy,
+			    nfy);
 	}
 	return ERR_OK;
 }
@@ -587,7 +691,7 @@ flux_tol(const meter_geom *g, double offset, const brdf_inst *b,
 	cub_result res;
 	size_t ncell;
 	int rc;
-	cub_rect cells[MAP_MAX_SEGS * MAP_MAX_SEGS];
+	cub_rect cells[MAP_MAX_EDGES * MAP_MAX_EDGES];
 
 	rc = meter_geom_check(g, fabs(offset), e);
 	if (rc != ERR_OK)
@@ -604,7 +708,7 @@ flux_tol(const meter_geom *g, double offset, const brdf_inst *b,
 		return err_set(e, ERR_NOMEM, "out of memory");
 	rc = flux_prepare(c, g, offset, b, o, rel, &abs_flux, w, e);
 	if (rc != ERR_OK) {
-		free(c);
+		flux_ctx_free(c);
 		return rc;
 	}
 	if (c->ks == 0.0) {
@@ -612,7 +716,7 @@ flux_tol(const meter_geom *g, double offset, const brdf_inst *b,
 		*err = c->diffuse_err;
 		*evals = c->diffuse_evals;
 		*status = CUB_CONVERGED;
-		free(c);
+		flux_ctx_free(c);
 		return ERR_OK;
 	}
 	ncell = map_cells(&c->src_map[0], &c->src_map[1], cells, &dom);
@@ -647,7 +751,7 @@ flux_tol(const meter_geom *g, double offset, const brdf_inst *b,
 	} else if (rc > 0) {
 		rc = err_set(e, ERR_INPUT, "integration aborted (%d)", rc);
 	}
-	free(c);
+	flux_ctx_free(c);
 	return rc;
 }
 
@@ -714,7 +818,7 @@ meter_inner_regions(const meter_geom *geom, double g, const brdf_inst *b,
 	double fs, es, abs_flux, jac, cos_s, p[2] = { 0.0, 0.0 };
 	long ev;
 	int rc;
-	size_t i;
+	size_t i, nreg;
 
 	*out = NULL;
 	*n = 0;
@@ -757,10 +861,13 @@ meter_inner_regions(const meter_geom *geom, double g, const brdf_inst *b,
 			rc = err_set(e, ERR_INPUT, "the outer point lies below the "
 				"sample's horizon");
 	}
-	if (rc == ERR_OK && (*out = malloc(res.regions * sizeof **out)) == NULL)
+	/* a half-aperture integral is shown whole: each region and its
+	 * mirror image across the plane of incidence */
+	nreg = c->inner_half ? 2 * res.regions : res.regions;
+	if (rc == ERR_OK && (*out = malloc(nreg * sizeof **out)) == NULL)
 		rc = err_set(e, ERR_NOMEM, "out of memory");
 	if (rc != ERR_OK) {
-		free(c);
+		flux_ctx_free(c);
 		return rc;
 	}
 	for (i = 0; i < res.regions; i++) {
@@ -774,8 +881,15 @@ meter_inner_regions(const meter_geom *geom, double g, const brdf_inst *b,
 			m->lo[k] = axis_map_x(&c->map[k], r.lo[k], &d);
 			m->hi[k] = axis_map_x(&c->map[k], r.hi[k], &d);
 		}
+		if (c->inner_half) {
+			meter_region *mm = &(*out)[res.regions + i];
+
+			*mm = *m;
+			mm->lo[1] = -m->hi[1];
+			mm->hi[1] = -m->lo[1];
+		}
 	}
-	*n = res.regions;
+	*n = nreg;
 	info->inner_is_receptor = !c->swapped;
 	info->point[0] = p[0];
 	info->point[1] = p[1];
@@ -787,7 +901,7 @@ meter_inner_regions(const meter_geom *geom, double g, const brdf_inst *b,
 	info->err = res.err[0];
 	info->evals = res.evals;
 	info->status = res.status;
-	free(c);
+	flux_ctx_free(c);
 	return ERR_OK;
 }
 

@@ -12,6 +12,8 @@
 
 #define MAP_MAX_SEGS 16
 #define MAP_MAX_FEATURES 4
+/* Cell edges of one axis: an odd map mirrors its segments. */
+#define MAP_MAX_EDGES (2 * MAP_MAX_SEGS + 1)
 
 /*
  * A map of one axis [lo, hi] onto an interval of u, piecewise: each
@@ -29,6 +31,8 @@ typedef struct map_seg {
 typedef struct axis_map {
 	map_seg seg[MAP_MAX_SEGS];
 	int n;
+	int odd;                /* segments cover [0, hi]; u < 0 maps to
+				 * x(-u) = -x(u): a map symmetric about 0 */
 } axis_map;
 
 typedef struct map_feature {
@@ -46,8 +50,23 @@ typedef struct map_feature {
 int axis_map_build(axis_map *m, double lo, double hi, const double *cuts,
 	int ncut, const map_feature *f, int nf);
 
+/*
+ * The odd map of [-hi, hi] from cuts and features on [0, hi]: x(-u) is
+ * exactly -x(u), so a cubature rule's mirrored points map to mirrored
+ * points.  Returns the number of segments of the half.
+ */
+int axis_map_build_odd(axis_map *m, double hi, const double *cuts,
+	int ncut, const map_feature *f, int nf);
+
 /* x and dx/du at u (clamped to the map's range). */
 double axis_map_x(const axis_map *m, double u, double *dxdu);
+
+/*
+ * The map's cell edges in u, ascending, into u[MAP_MAX_EDGES]; returns
+ * their number (cells + 1).  An odd map's middle segment is
+ * one cell across 0 when its map is itself odd (linear or centred on 0).
+ */
+int axis_map_edges(const axis_map *m, double *u);
 
 /* One region of an integral's final partition. */
 typedef struct meter_region {

@@ -44,6 +44,7 @@ axis_map_build(axis_map *m, double lo, double hi, const double *cuts,
 	x[nx++] = hi;
 
 	m->n = nx - 1;
+	m->odd = 0;
 	for (i = 0; i < m->n; i++) {
 		map_seg *sg = &m->seg[i];
 		double best = INFINITY;
@@ -76,8 +77,38 @@ axis_map_build(axis_map *m, double lo, double hi, const double *cuts,
 	return m->n;
 }
 
-double
-axis_map_x(const axis_map *m, double u, double *dxdu)
+int
+axis_map_build_odd(axis_map *m, double hi, const double *cuts, int ncut,
+	const map_feature *f, int nf)
+{
+	axis_map_build(m, 0.0, hi, cuts, ncut, f, nf);
+	m->odd = 1;
+	return m->n;
+}
+
+int
+axis_map_edges(const axis_map *m, double *u)
+{
+	int i, n = 0;
+
+	if (m->odd) {
+		const map_seg *s0 = &m->seg[0];
+		int across = s0->s == 0.0 || s0->c == 0.0;
+
+		for (i = m->n - 1; i >= (across ? 0 : -1); i--)
+			u[n++] = i >= 0 ? -m->seg[i].u1 : 0.0;
+		for (i = 0; i < m->n; i++)
+			u[n++] = m->seg[i].u1;
+		return n;
+	}
+	for (i = 0; i < m->n; i++)
+		u[n++] = m->seg[i].u0;
+	u[n++] = m->seg[m->n - 1].u1;
+	return n;
+}
+
+static double
+half_map_x(const axis_map *m, double u, double *dxdu)
 {
 	const map_seg *sg = &m->seg[0];
 	double t, x;
@@ -95,4 +126,12 @@ axis_map_x(const axis_map *m, double u, double *dxdu)
 	}
 	/* keep rounding from stepping outside the segment */
 	return x < sg->x0 ? sg->x0 : x > sg->x1 ? sg->x1 : x;
+}
+
+double
+axis_map_x(const axis_map *m, double u, double *dxdu)
+{
+	if (m->odd && u < 0.0)
+		return -half_map_x(m, -u, dxdu);
+	return half_map_x(m, u, dxdu);
 }

@@ -391,7 +391,7 @@ test_sample_rotation(void **state)
 	(void)state;
 	meter_opts_init(&o);
 	o.rel_tol = 1e-7;
-	for (k = 0; k < 3; k++) {
+	for (k = 0; k < sizeof ids / sizeof ids[0]; k++) {
 		meter_geom g = meter_instrument_find(ids[k])->geom;
 		brdf_inst a = material("ward", "alpha_x", 0.05, 0.1);
 		brdf_inst swapped = material("ward", "alpha_x", 0.2, 0.1);
@@ -413,6 +413,44 @@ test_sample_rotation(void **state)
 		assert_true(fabs(read_at(ids[k], &g, &a, &o).value - r0.value) >
 			1e-3 * r0.value);
 	}
+}
+
+/*
+ * The plane of incidence is a plane of symmetry when the lobe is
+ * isotropic (or turned by a multiple of 90 degrees): the meter then
+ * integrates half of it.  The same reading by the general path -- an
+ * anisotropic twin whose widths differ in the last bit, turned by 45
+ * degrees, reflects the same light to 1e-15 -- agrees within the two
+ * error estimates, and the symmetric path needs far fewer evaluations.
+ */
+static void
+test_plane_symmetry(void **state)
+{
+	static const char *ids[] = { "d523-20", "d523-60", "d523-85", "e430-30",
+		"e430-h2" };
+	static const double alphas[] = { 0.003, 0.02, 0.15 };
+	meter_opts o;
+	size_t k, j;
+
+	(void)state;
+	meter_opts_init(&o);
+	o.rel_tol = 1e-6;
+	for (k = 0; k < sizeof ids / sizeof ids[0]; k++)
+		for (j = 0; j < sizeof alphas / sizeof alphas[0]; j++) {
+			meter_geom g = meter_instrument_find(ids[k])->geom;
+			brdf_inst iso = material("ward-gmd", "alpha_x", alphas[j], 0.2);
+			brdf_inst twin = iso;
+			meter_reading rs, rg;
+
+			brdf_inst_set(&twin, 1, nextafter(alphas[j], 1.0));
+			assert_true(brdf_isotropic(&iso) && !brdf_isotropic(&twin));
+			rs = read_at(ids[k], &g, &iso, &o);
+			g.rotation = 45.0;
+			rg = read_at(ids[k], &g, &twin, &o);
+			assert_true(fabs(rs.value - rg.value) <= rs.err + rg.err);
+			assert_close(rs.value, rg.value, 1e-6, 2e-6);
+			assert_true(rs.evals < 0.75 * rg.evals);
+		}
 }
 
 static void
@@ -477,6 +515,7 @@ main(void)
 		cmocka_unit_test(test_haze_of_a_diffuser),
 		cmocka_unit_test(test_tilted_diffuser),
 		cmocka_unit_test(test_sample_rotation),
+		cmocka_unit_test(test_plane_symmetry),
 		cmocka_unit_test(test_bad_geometry),
 		cmocka_unit_test(test_budget_reported),
 	};
