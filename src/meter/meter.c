@@ -1180,12 +1180,18 @@ meter_read(const meter_instrument *ins, const meter_geom *geom,
 		rc = read_doi(g, ins->offset, b, o, w, out, e);
 		break;
 	case METER_HAZE_INDEX: {
+		/* the two standard geometries, with the sample's turn, tilt
+		 * and standard */
+		const meter_instrument *i60 = meter_instrument_find("d523-60");
+		const meter_instrument *i20 = meter_instrument_find("d523-20");
+		meter_geom geo60 = i60->geom, geo20 = i20->geom;
 		meter_reading g60, g20;
-
 		meter_opts left = *o;
 
-		rc = meter_read(meter_instrument_find("d523-60"), NULL, b, o, w,
-			&g60, e);
+		geo60.rotation = geo20.rotation = g->rotation;
+		geo60.tilt = geo20.tilt = g->tilt;
+		geo60.std_ior = geo20.std_ior = g->std_ior;
+		rc = meter_read(i60, &geo60, b, o, w, &g60, e);
 		if (rc != ERR_OK)
 			return rc;
 		left.max_evals = o->max_evals - g60.evals;
@@ -1196,8 +1202,7 @@ meter_read(const meter_instrument *ins, const meter_geom *geom,
 			out->status = CUB_BUDGET;
 			break;
 		}
-		rc = meter_read(meter_instrument_find("d523-20"), NULL, b, &left, w,
-			&g20, e);
+		rc = meter_read(i20, &geo20, b, &left, w, &g20, e);
 		if (rc != ERR_OK)
 			return rc;
 		out->value = g60.value - g20.value;

@@ -120,9 +120,17 @@ select_instruments(const char *list, const geom_override *go,
 		meter_instrument *m = &sel->ins[i];
 		err_rec e;
 
-		if (m->kind == METER_HAZE_INDEX)
-			continue;       /* defined on the D523 instruments */
-		apply_override(m, go);
+		if (m->kind == METER_HAZE_INDEX) {
+			/* defined on the D523 instruments: only the sample's
+			 * turn and tilt and the standard apply */
+			geom_override sample = *go;
+
+			sample.have_theta = sample.have_src = sample.have_rec = 0;
+			sample.have_offset = 0;
+			apply_override(m, &sample);
+		} else {
+			apply_override(m, go);
+		}
 		if (m->kind == METER_GLOSS && m->offset != 0.0)
 			m->kind = METER_HAZE;
 		err_clear(&e);

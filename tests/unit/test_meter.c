@@ -384,7 +384,7 @@ test_tilted_diffuser(void **state)
 static void
 test_sample_rotation(void **state)
 {
-	static const char *ids[] = { "d523-20", "d523-60", "e430-h2" };
+	static const char *ids[] = { "d523-20", "d523-60", "e430-h2", "d4039" };
 	meter_opts o;
 	size_t k;
 
@@ -427,7 +427,7 @@ static void
 test_plane_symmetry(void **state)
 {
 	static const char *ids[] = { "d523-20", "d523-60", "d523-85", "e430-30",
-		"e430-h2" };
+		"e430-h2", "d4039" };
 	static const double alphas[] = { 0.003, 0.02, 0.15 };
 	meter_opts o;
 	size_t k, j;
