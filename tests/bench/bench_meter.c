@@ -6,7 +6,10 @@
  * scaling), the integrand of the peer study in cubature.md §4.
  *
  * Prints a Markdown table, then the comparison with the peers' figures
- * (60 deg, 1e-6) measured in the same run.
+ * (60 deg, 1e-6) measured in the same run, then what the plane of
+ * incidence being a plane of symmetry saves: the same readings by the
+ * general path (an anisotropic twin, widths differing in the last bit,
+ * turned 45 degrees).
  */
 #include <math.h>
 #include <stdio.h>
@@ -26,8 +29,9 @@ now(void)
 
 /* One reading; repeated until 0.2 s have passed, for a stable time. */
 static int
-timed_reading(const meter_instrument *ins, const brdf_inst *b, double tol,
-	meter_work *w, meter_reading *r, double *seconds)
+timed_reading(const meter_instrument *ins, const meter_geom *g,
+	const brdf_inst *b, double tol, meter_work *w, meter_reading *r,
+	double *seconds)
 {
 	meter_opts o;
 	err_rec e;
@@ -39,7 +43,7 @@ timed_reading(const meter_instrument *ins, const brdf_inst *b, double tol,
 	o.abs_tol = 0.0;
 	o.max_evals = 500000000;
 	do {
-		if (meter_read(ins, NULL, b, &o, w, r, &e) != ERR_OK) {
+		if (meter_read(ins, g, b, &o, w, r, &e) != ERR_OK) {
 			fprintf(stderr, "bench_meter: %s\n", e.msg);
 			return -1;
 		}
@@ -47,6 +51,51 @@ timed_reading(const meter_instrument *ins, const brdf_inst *b, double tol,
 		t = now() - t0;
 	} while (t < 0.2 && reps < 1000);
 	*seconds = t / reps;
+	return 0;
+}
+
+/* The plane-of-symmetry saving at 1e-6, in evaluations and in time. */
+static int
+symmetry_table(meter_work *w)
+{
+	static const char *ids[] = { "d523-20", "d523-60", "d523-85" };
+	static const double alphas[] = { 0.1, 0.01, 0.001 };
+	size_t i, j;
+
+	printf("\nThe plane of incidence as a plane of symmetry, 1e-6: the "
+	    "same reading by the general path (an anisotropic twin turned "
+	    "45 deg):\n\n");
+	printf("| geometry | alpha | evaluations (symmetric) | (general) | "
+	    "general / symmetric | time general / symmetric | "
+	    "difference (GU) |\n");
+	printf("|---|---|---|---|---|---|---|\n");
+	for (i = 0; i < 3; i++)
+		for (j = 0; j < 3; j++) {
+			const meter_instrument *ins = meter_instrument_find(ids[i]);
+			meter_geom g = ins->geom;
+			meter_reading rs, rg;
+			brdf_inst b, twin;
+			double ts, tg;
+			err_rec e;
+
+			brdf_inst_init(&b, brdf_find("ward-gmd"));
+			brdf_inst_set(&b, 0, alphas[j]);
+			b.spec = 1.0;
+			b.colour[0] = b.colour[1] = b.colour[2] = 0.0;
+			if (brdf_inst_finish(&b, &e) != ERR_OK)
+				return -1;
+			twin = b;
+			brdf_inst_set(&twin, 1, nextafter(alphas[j], 1.0));
+			if (timed_reading(ins, &g, &b, 1e-6, w, &rs, &ts) != 0)
+				return -1;
+			g.rotation = 45.0;
+			if (timed_reading(ins, &g, &twin, 1e-6, w, &rg, &tg) != 0)
+				return -1;
+			printf("| %s | %g | %ld | %ld | %.2f | %.2f | %.1e |\n",
+			    ids[i], alphas[j], rs.evals, rg.evals,
+			    (double)rg.evals / (double)rs.evals, tg / ts,
+			    fabs(rg.value - rs.value));
+		}
 	return 0;
 }
 
@@ -78,12 +127,12 @@ main(void)
 			b.spec = 1.0;
 			b.colour[0] = b.colour[1] = b.colour[2] = 0.0;
 			if (brdf_inst_finish(&b, &e) != ERR_OK ||
-			    timed_reading(ins, &b, 1e-12, &w, &ref, &sec) != 0)
+			    timed_reading(ins, NULL, &b, 1e-12, &w, &ref, &sec) != 0)
 				return 2;
 			for (k = 0; k < 3; k++) {
 				double truth;
 
-				if (timed_reading(ins, &b, tols[k], &w, &r, &sec) != 0)
+				if (timed_reading(ins, NULL, &b, tols[k], &w, &r, &sec) != 0)
 					return 2;
 				truth = fabs(r.value - ref.value);
 				/* converged must mean the tolerance was met */
@@ -101,12 +150,15 @@ main(void)
 	meter_work_free(&w);
 	printf("\nAt 60 deg and 1e-6 (peer figures from the Cubpack++ / "
 	    "hcubature study, cubature.md §4):\n\n");
-	printf("| alpha | gonio | best peer | ratio | target |\n");
-	printf("|---|---|---|---|---|\n");
-	printf("| 0.01 | %ld | 157000 | %.2f | <= 50000 |\n", evals60[1],
-	    (double)evals60[1] / 157000.0);
-	printf("| 0.001 | %ld | 309000 | %.2f | <= 100000 |\n", evals60[2],
-	    (double)evals60[2] / 309000.0);
+	printf("| alpha | gonio | best peer | ratio | target | met |\n");
+	printf("|---|---|---|---|---|---|\n");
+	printf("| 0.01 | %ld | 157000 | %.2f | <= 50000 | %s |\n", evals60[1],
+	    (double)evals60[1] / 157000.0, evals60[1] <= 50000 ? "yes" : "no");
+	printf("| 0.001 | %ld | 309000 | %.2f | <= 100000 | %s |\n",
+	    evals60[2], (double)evals60[2] / 309000.0,
+	    evals60[2] <= 100000 ? "yes" : "no");
+	if (symmetry_table(&w) != 0)
+		return 2;
 	printf("\nfalse 'converged' (true error above the tolerance): %d\n",
 	    false_converged);
 	return false_converged ? 1 : 0;
