@@ -112,7 +112,8 @@ rule_core(cub_integrand f, void *ctx, const unsigned fdim, const cub_rect *r,
 			n[j] = s;
 		}
 		out->val[k] = area4 * q;
-		out->err[k] = area4 * (cub_null_error(q, n) + ferr);
+		out->rule_err[k] = area4 * cub_null_error(q, n);
+		out->err[k] = out->rule_err[k] + area4 * ferr;
 		/* Second differences at the outer and inner axis points; the
 		 * combination cancels the second derivative, leaving the fourth. */
 		dx = fabs((axis[5][k] + axis[6][k] - 2 * f0) -
@@ -145,11 +146,14 @@ cub_rule_apply(cub_integrand f, void *ctx, unsigned fdim, const cub_rect *r,
 /* ---- region records and the heap -------------------------------------- */
 
 /*
- * A region record is a run of doubles: key, rectangle, then val[fdim],
- * err[fdim], d4[fdim][2].  Records live by value in a max-heap on key.
+ * A region record is a run of doubles: key, the aspect (width over height)
+ * of the caller's cell it descends from, rectangle, then val[fdim],
+ * err[fdim], d4[fdim][2], rule_err[fdim].  Records live by value in a
+ * max-heap on key.
  */
-enum { R_KEY, R_X0, R_X1, R_Y0, R_Y1, R_VAL };
-#define REC_MAX (R_VAL + 4 * CUB_MAX_FDIM)
+enum { R_KEY, R_SHAPE, R_X0, R_X1, R_Y0, R_Y1, R_VAL };
+#define R_PER_FDIM 5
+#define REC_MAX (R_VAL + R_PER_FDIM * CUB_MAX_FDIM)
 
 typedef struct run {
 	cub_integrand f;
@@ -204,6 +208,11 @@ push(run *u, const double *item)
 	memcpy(rec(u, i), item, s * sizeof(double));
 }
 
+/*
+ * The key is the rule's error, not the whole estimate: the integrand's
+ * own error (a nested integral's, folded in) is the same however the
+ * region is split, so a region it dominates gains nothing from a split.
+ */
 static double
 region_key(const run *u, const double *r)
 {
@@ -211,13 +220,15 @@ region_key(const run *u, const double *r)
 	unsigned k;
 
 	for (k = 0; k < u->fdim; k++)
-		key = fmax(key, r[R_VAL + u->fdim + k] * u->wt[k]);
+		key = fmax(key, r[R_VAL + 4 * u->fdim + k] * u->wt[k]);
 	return key;
 }
 
-/* Evaluate the rectangle into record r (key from the current weights). */
+/* Evaluate the rectangle into record r (key from the current weights);
+ * shape is the aspect of the caller's cell it descends from. */
 static int
-eval_region(run *u, double x0, double x1, double y0, double y1, double *r)
+eval_region(run *u, double x0, double x1, double y0, double y1, double shape,
+	double *r)
 {
 	cub_rect box = { { x0, y0 }, { x1, y1 } };
 	cub_est est;
@@ -227,12 +238,14 @@ eval_region(run *u, double x0, double x1, double y0, double y1, double *r)
 	u->evals += CUB_NPTS;
 	if (rc != 0)
 		return rc;
+	r[R_SHAPE] = shape;
 	r[R_X0] = x0; r[R_X1] = x1; r[R_Y0] = y0; r[R_Y1] = y1;
 	for (k = 0; k < fd; k++) {
 		r[R_VAL + k] = est.val[k];
 		r[R_VAL + fd + k] = est.err[k];
 		r[R_VAL + 2 * fd + 2 * k] = est.d4[k][0];
 		r[R_VAL + 2 * fd + 2 * k + 1] = est.d4[k][1];
+		r[R_VAL + 4 * fd + k] = est.rule_err[k];
 	}
 	r[R_KEY] = region_key(u, r);
 	return 0;
@@ -268,19 +281,22 @@ grow(cub_work *w, size_t stride, size_t need, err_rec *e)
 /*
  * How to split the worst region: 0 or 1 halves that axis, 2 quarters it.
  * Halving follows the fourth differences of the component that dominates
- * the key, but never makes children flatter than CUB_MAX_ASPECT; a region
- * already beyond the cap (from the caller's partition) is halved along its
- * long side.
+ * the key, but never makes children more than CUB_MAX_ASPECT times
+ * flatter than a square or than the caller's cell they descend from,
+ * whichever is flatter: the caller's coordinates and cells say what
+ * shape is natural (a strip-shaped aperture whose integrand varies across
+ * it is cut across, not along), while adaptive halving alone never makes
+ * slivers.  A region beyond its cap is halved along its long side.
  */
 static int
 choose_split(const run *u, const double *r)
 {
 	unsigned k, kmax = 0, fd = u->fdim;
-	double best = -1, dx, dy, wx, wy;
+	double best = -1, dx, dy, wx, wy, lo, hi;
 	int axis = -1;
 
 	for (k = 0; k < fd; k++) {
-		double v = r[R_VAL + fd + k] * u->wt[k];
+		double v = r[R_VAL + 4 * fd + k] * u->wt[k];
 
 		if (v > best) {
 			best = v;
@@ -291,19 +307,22 @@ choose_split(const run *u, const double *r)
 	dy = r[R_VAL + 2 * fd + 2 * kmax + 1];
 	wx = r[R_X1] - r[R_X0];
 	wy = r[R_Y1] - r[R_Y0];
+	/* the allowed range of width / height */
+	lo = fmin(1.0, r[R_SHAPE]) / CUB_MAX_ASPECT * (1 - 1e-12);
+	hi = fmax(1.0, r[R_SHAPE]) * CUB_MAX_ASPECT * (1 + 1e-12);
 	if (dx > 0 && dx >= CUB_ANISO_RATIO * dy)
 		axis = 0;
 	else if (dy > 0 && dy >= CUB_ANISO_RATIO * dx)
 		axis = 1;
 	if (axis >= 0) {
-		double cw = axis == 0 ? 0.5 * wx : wx, ch = axis == 1 ? 0.5 * wy : wy;
+		double a = axis == 0 ? 0.5 * wx / wy : 2.0 * wx / wy;
 
-		if (fmax(cw, ch) <= CUB_MAX_ASPECT * (1 + 1e-12) * fmin(cw, ch))
+		if (a >= lo && a <= hi)
 			return axis;
 	}
-	if (wx > CUB_MAX_ASPECT * wy)
+	if (wx > hi * wy)
 		return 0;
-	if (wy > CUB_MAX_ASPECT * wx)
+	if (wx < lo * wy)
 		return 1;
 	return 2;
 }
@@ -441,7 +460,7 @@ cub_integrate(cub_integrand f, void *ctx, const cub_rect *domain,
 	u.f = f;
 	u.ctx = ctx;
 	u.fdim = fd;
-	u.stride = R_VAL + 4 * fd;
+	u.stride = R_VAL + R_PER_FDIM * fd;
 	for (k = 0; k < fd; k++)
 		u.wt[k] = 1;
 	if ((rc = grow(w, u.stride, n_init + 3, e)) != ERR_OK)
@@ -451,7 +470,8 @@ cub_integrate(cub_integrand f, void *ctx, const cub_rect *domain,
 	for (i = 0; i < n_init; i++) {
 		const cub_rect *b = &init[i];
 
-		rc = eval_region(&u, b->lo[0], b->hi[0], b->lo[1], b->hi[1], rec(&u, i));
+		rc = eval_region(&u, b->lo[0], b->hi[0], b->lo[1], b->hi[1],
+			(b->hi[0] - b->lo[0]) / (b->hi[1] - b->lo[1]), rec(&u, i));
 		if (rc != 0)
 			return rc;
 	}
@@ -506,21 +526,21 @@ cub_integrate(cub_integrand f, void *ctx, const cub_rect *domain,
 		    (axis != 0 && !(y0 < ym && ym < y1)))
 			break;
 		if (axis == 0) {
-			rc = eval_region(&u, x0, xm, y0, y1, child[0]);
+			rc = eval_region(&u, x0, xm, y0, y1, top[R_SHAPE], child[0]);
 			if (rc == 0)
-				rc = eval_region(&u, xm, x1, y0, y1, child[1]);
+				rc = eval_region(&u, xm, x1, y0, y1, top[R_SHAPE], child[1]);
 		} else if (axis == 1) {
-			rc = eval_region(&u, x0, x1, y0, ym, child[0]);
+			rc = eval_region(&u, x0, x1, y0, ym, top[R_SHAPE], child[0]);
 			if (rc == 0)
-				rc = eval_region(&u, x0, x1, ym, y1, child[1]);
+				rc = eval_region(&u, x0, x1, ym, y1, top[R_SHAPE], child[1]);
 		} else {
-			rc = eval_region(&u, x0, xm, y0, ym, child[0]);
+			rc = eval_region(&u, x0, xm, y0, ym, top[R_SHAPE], child[0]);
 			if (rc == 0)
-				rc = eval_region(&u, xm, x1, y0, ym, child[1]);
+				rc = eval_region(&u, xm, x1, y0, ym, top[R_SHAPE], child[1]);
 			if (rc == 0)
-				rc = eval_region(&u, x0, xm, ym, y1, child[2]);
+				rc = eval_region(&u, x0, xm, ym, y1, top[R_SHAPE], child[2]);
 			if (rc == 0)
-				rc = eval_region(&u, xm, x1, ym, y1, child[3]);
+				rc = eval_region(&u, xm, x1, ym, y1, top[R_SHAPE], child[3]);
 		}
 		if (rc != 0) {
 			fill_result(&u, CUB_BUDGET, res);
@@ -574,7 +594,7 @@ cub_work_region(const cub_work *w, size_t i, cub_rect *r, double *val,
 	double *err)
 {
 	size_t stride = w->region_size / sizeof(double);
-	unsigned fd = (unsigned)((stride - R_VAL) / 4), k;
+	unsigned fd = (unsigned)((stride - R_VAL) / R_PER_FDIM), k;
 	const double *p = (const double *)w->regions + i * stride;
 
 	r->lo[0] = p[R_X0]; r->hi[0] = p[R_X1];

@@ -49,6 +49,8 @@ double cub_null_error(double q, const double *n);
 typedef struct cub_est {
 	double val[CUB_MAX_FDIM];   /* integral over the region */
 	double err[CUB_MAX_FDIM];   /* rule error plus folded integrand error */
+	double rule_err[CUB_MAX_FDIM];  /* the rule's part: what splitting
+	                                 * the region can reduce */
 	double d4[CUB_MAX_FDIM][2]; /* fourth differences across x and y
 	                             * (0 when both are at rounding level) */
 } cub_est;

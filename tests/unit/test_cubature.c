@@ -759,10 +759,11 @@ test_partition_tiles_and_respects_aspect(void **state)
 }
 
 static void
-test_strip_is_not_sliced_thinner(void **state)
+test_strip_is_cut_across(void **state)
 {
-	/* A strip 8:1 whose integrand varies across it (along y): halving y
-	 * would make 16:1 slivers, so the long side is halved instead. */
+	/* A strip 8:1 whose integrand varies across it (along y): the strip
+	 * is the caller's natural cell, so it is cut across (children up to
+	 * 4 x 8 = 32:1), never beyond, and the result meets its estimate. */
 	cub_rect r = { { 0, 0 }, { 8, 1 } }, q;
 	genz g;
 	cub_opts o = { 1, 0, 1e-9, 1000000, NULL, 0 };
@@ -785,7 +786,8 @@ test_strip_is_not_sliced_thinner(void **state)
 		worst_aspect = fmax(worst_aspect, (q.hi[0] - q.lo[0]) / (q.hi[1] - q.lo[1]));
 		worst_aspect = fmax(worst_aspect, (q.hi[1] - q.lo[1]) / (q.hi[0] - q.lo[0]));
 	}
-	assert_true(worst_aspect <= 8);
+	assert_true(worst_aspect > 8.5);
+	assert_true(worst_aspect <= 32 * (1 + 1e-12));
 	cub_work_free(&w);
 }
 
@@ -941,7 +943,7 @@ main(void)
 		cmocka_unit_test(test_ferr_is_folded),
 		cmocka_unit_test(test_workspace_reuse),
 		cmocka_unit_test(test_partition_tiles_and_respects_aspect),
-		cmocka_unit_test(test_strip_is_not_sliced_thinner),
+		cmocka_unit_test(test_strip_is_cut_across),
 		cmocka_unit_test(test_integrand_abort_propagates),
 		cmocka_unit_test(test_non_finite_integrand),
 		cmocka_unit_test(test_bad_input),
