@@ -29,9 +29,9 @@ now(void)
 
 /* One reading; repeated until 0.2 s have passed, for a stable time. */
 static int
-timed_reading(const meter_instrument *ins, const meter_geom *g,
-	const brdf_inst *b, double tol, meter_work *w, meter_reading *r,
-	double *seconds)
+timed_reading_abs(const meter_instrument *ins, const meter_geom *g,
+	const brdf_inst *b, double tol, double abs_tol, meter_work *w,
+	meter_reading *r, double *seconds)
 {
 	meter_opts o;
 	err_rec e;
@@ -40,7 +40,7 @@ timed_reading(const meter_instrument *ins, const meter_geom *g,
 
 	meter_opts_init(&o);
 	o.rel_tol = tol;
-	o.abs_tol = 0.0;
+	o.abs_tol = abs_tol;
 	o.max_evals = 500000000;
 	do {
 		if (meter_read(ins, g, b, &o, w, r, &e) != ERR_OK) {
@@ -52,6 +52,66 @@ timed_reading(const meter_instrument *ins, const meter_geom *g,
 	} while (t < 0.2 && reps < 1000);
 	*seconds = t / reps;
 	return 0;
+}
+
+/* A reading at a relative tolerance alone. */
+static int
+timed_reading(const meter_instrument *ins, const meter_geom *g,
+	const brdf_inst *b, double tol, meter_work *w, meter_reading *r,
+	double *seconds)
+{
+	return timed_reading_abs(ins, g, b, tol, 0.0, w, r, seconds);
+}
+
+/*
+ * The other instruments -- E430 gloss, DOI and haze, D4039 -- at 1e-6
+ * with the default absolute tolerance (haze of a narrow lobe is 0 to
+ * any relative tolerance), against a reading at 1e-10 and 1e-7 GU.
+ * Returns the number of false "converged", or -1.
+ */
+static int
+other_instruments_table(meter_work *w)
+{
+	static const char *ids[] = { "e430-30", "e430-doi", "e430-h2",
+		"e430-h5", "e430-20", "d4039" };
+	static const double alphas[] = { 0.1, 0.01, 0.001, 0.0001 };
+	const double rel = 1e-6, abs_gu = 1e-3;
+	int false_converged = 0;
+	size_t i, j;
+
+	printf("\nThe other instruments at relative tolerance %g and %g GU "
+	    "(true error against 1e-10 and 1e-7 GU):\n\n", rel, abs_gu);
+	printf("| instrument | alpha | evaluations | time (ms) | reading | "
+	    "estimated error | true error | status |\n");
+	printf("|---|---|---|---|---|---|---|---|\n");
+	for (i = 0; i < sizeof ids / sizeof ids[0]; i++)
+		for (j = 0; j < sizeof alphas / sizeof alphas[0]; j++) {
+			const meter_instrument *ins = meter_instrument_find(ids[i]);
+			meter_reading ref, r;
+			brdf_inst b;
+			double sec, truth;
+			err_rec e;
+
+			brdf_inst_init(&b, brdf_find("ward-gmd"));
+			brdf_inst_set(&b, 0, alphas[j]);
+			b.spec = 1.0;
+			b.colour[0] = b.colour[1] = b.colour[2] = 0.0;
+			if (brdf_inst_finish(&b, &e) != ERR_OK ||
+			    timed_reading_abs(ins, NULL, &b, 1e-10, 1e-7, w, &ref,
+			    &sec) != 0 ||
+			    timed_reading_abs(ins, NULL, &b, rel, abs_gu, w, &r,
+			    &sec) != 0)
+				return -1;
+			truth = fabs(r.value - ref.value);
+			if (r.status == CUB_CONVERGED &&
+			    truth > fmax(rel * fabs(ref.value), abs_gu))
+				false_converged++;
+			printf("| %s | %g | %ld | %.3f | %.9g | %.2e | %.2e | %s |\n",
+			    ids[i], alphas[j], r.evals, 1e3 * sec, r.value, r.err,
+			    truth, r.status == CUB_CONVERGED ? "converged" :
+			    "budget");
+		}
+	return false_converged;
 }
 
 /* The plane-of-symmetry saving at 1e-6, in evaluations and in time. */
@@ -106,7 +166,7 @@ main(void)
 	static const double alphas[] = { 0.1, 0.01, 0.001, 0.0001 };
 	static const double tols[] = { 1e-3, 1e-6, 1e-9 };
 	long evals60[4] = { 0 };
-	int false_converged = 0;
+	int false_converged = 0, fc;
 	size_t i, j, k;
 	meter_work w;
 
@@ -147,7 +207,6 @@ main(void)
 					evals60[j] = r.evals;
 			}
 		}
-	meter_work_free(&w);
 	printf("\nAt 60 deg and 1e-6 (peer figures from the Cubpack++ / "
 	    "hcubature study, cubature.md §4):\n\n");
 	printf("| alpha | gonio | best peer | ratio | target | met |\n");
@@ -157,8 +216,10 @@ main(void)
 	printf("| 0.001 | %ld | 309000 | %.2f | <= 100000 | %s |\n",
 	    evals60[2], (double)evals60[2] / 309000.0,
 	    evals60[2] <= 100000 ? "yes" : "no");
-	if (symmetry_table(&w) != 0)
+	if (symmetry_table(&w) != 0 || (fc = other_instruments_table(&w)) < 0)
 		return 2;
+	false_converged += fc;
+	meter_work_free(&w);
 	printf("\nfalse 'converged' (true error above the tolerance): %d\n",
 	    false_converged);
 	return false_converged ? 1 : 0;
