@@ -345,6 +345,21 @@ rt_bvh_free(rt_bvh *b)
 	memset(b, 0, sizeof *b);
 }
 
+/* fmin and fmax with their NaN rule (a NaN loses), inlined: the libm
+ * calls were a third of the time of a shadow-ray-bound render.  A NaN
+ * comes from 0 * inf, a ray in a slab's plane. */
+static inline double
+min_num(double a, double b)
+{
+	return b < a || a != a ? b : a;
+}
+
+static inline double
+max_num(double a, double b)
+{
+	return b > a || a != a ? b : a;
+}
+
 static int
 box_hit(const rt_bvh_node *nd, vec3 o, vec3 inv, double tmin, double tmax)
 {
@@ -352,16 +367,16 @@ box_hit(const rt_bvh_node *nd, vec3 o, vec3 inv, double tmin, double tmax)
 
 	a = (nd->lo.x - o.x) * inv.x;
 	b = (nd->hi.x - o.x) * inv.x;
-	t0 = fmin(a, b);
-	t1 = fmax(a, b);
+	t0 = min_num(a, b);
+	t1 = max_num(a, b);
 	a = (nd->lo.y - o.y) * inv.y;
 	b = (nd->hi.y - o.y) * inv.y;
-	t0 = fmax(t0, fmin(a, b));
-	t1 = fmin(t1, fmax(a, b));
+	t0 = max_num(t0, min_num(a, b));
+	t1 = min_num(t1, max_num(a, b));
 	a = (nd->lo.z - o.z) * inv.z;
 	b = (nd->hi.z - o.z) * inv.z;
-	t0 = fmax(t0, fmin(a, b));
-	t1 = fmin(t1, fmax(a, b));
+	t0 = max_num(t0, min_num(a, b));
+	t1 = min_num(t1, max_num(a, b));
 	/* a little slack so rounding never loses a hit on a box face */
 	return t1 * (1 + 1e-12) >= t0 && t1 >= tmin && t0 <= tmax;
 }
