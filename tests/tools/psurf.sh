@@ -1,7 +1,8 @@
 #!/bin/sh
 # psurf: grid cells worked out by hand, orientation and closure of closed
 # surfaces by the divergence theorem (computed here in awk from the
-# polygons), and bad input refused with nothing written.
+# polygons), bad input refused with nothing written, and the form of -s
+# output (its numbers are checked in tests/unit/test_smooth.c).
 set -u
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -74,6 +75,35 @@ printf 'void plastic p 0 0 5 .5 .5 .5 0 0\nvoid light l 0 0 3 9 9 9\nl sphere s 
 vtrace -vp 6 -6 2 -vd -1 1 -.2 -x 8 -y 8 -o car.hdr lit.rad car.rad ||
 	fail "vtrace reads the shell"
 
+# -s: the 8 x 4 sphere as 16 pole triangles and 16 quads split in two,
+# each a texfunc (smooth.cal, 17 reals) followed by the triangle it
+# modifies; nothing else
+psurf r b 'cos(2*PI*s)*sin(PI*t)' 'sin(2*PI*s)*sin(PI*t)' '-cos(PI*t)' 8 4 -s > bs.rad ||
+	fail "sphere -s"
+awk 'BEGIN { RS = "" } !/^#/ { $1 = $1; print }' bs.rad | awk '
+	NR % 2 == 1 { if ($1 != "r" || $2 != "texfunc" || $3 != "b.t" (NR + 1) / 2 ||
+		$4 != 4 || $5 " " $6 " " $7 " " $8 != "sm_dx sm_dy sm_dz smooth.cal" ||
+		$9 != 0 || $10 != 17 || NF != 27) bad++; next }
+	{ if ($1 != "b.t" NR / 2 || $2 != "polygon" || $3 != "b." NR / 2 ||
+		$4 != 0 || $5 != 0 || $6 != 9 || NF != 15) bad++ }
+	END { exit !(NR == 96 && bad == 0) }' || { fail "sphere -s form:"; sed -n 1,20p bs.rad; }
+# the triangles close the same solid outward
+awk 'BEGIN { RS = ""; ORS = "\n\n" } / polygon /' bs.rad > bs_poly.rad
+solid bs_poly.rad | awk '{ exit !($1 == 48 && $2 < 1e-9 && $3 > 0) }' ||
+	fail "sphere -s not closed and outward: $(solid bs_poly.rad)"
+# without -s no texfunc; -s is taken anywhere among the options, the rest
+# the same
+grep -q texfunc b.rad sq.rad sd.rad && fail "texfunc without -s"
+k=0
+for opts in "-s -e 'R : 1;' -t 1 2 3" "-e 'R : 1;' -s -t 1 2 3" "-e 'R : 1;' -t 1 2 3 -s"; do
+	k=$((k + 1))
+	eval "psurf r b 'R*cos(2*PI*s)*sin(PI*t)' 'R*sin(2*PI*s)*sin(PI*t)' '-R*cos(PI*t)' 6 3 $opts" > o.rad ||
+		fail "-s in: $opts"
+	sed 1d o.rad > o$k.rad
+done
+grep -q texfunc o1.rad && cmp -s o1.rad o2.rad && cmp -s o1.rad o3.rad ||
+	fail "-s at different places gives different output"
+
 bad() {   # message fragment, arguments...
 	frag=$1; shift
 	psurf "$@" > out 2> err
@@ -87,6 +117,8 @@ bad "y(s,t) expression" m x 's' ')' 't' 2 2
 bad "undefined" m x 's' 't' 'f(s)' 2 2
 bad "m" m x 's' 't' '0' 0 2
 bad "unknown option" m x 's' 't' '0' 2 2 -q
+bad "unknown option" m x 's' 't' '0' 2 2 -s -q
+bad "-t: '-s' is not a number" m x 's' 't' '0' 2 2 -t 1 -s
 psurf m x 's' 't' 2 2 > out 2> err
 [ $? -eq 1 ] && grep -q usage err || fail "too few arguments"
 
