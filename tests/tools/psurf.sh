@@ -113,6 +113,7 @@ bad() {   # message fragment, arguments...
 	grep -q "^psurf: .*$frag" err || fail "message '$(cat err)' lacks '$frag'"
 }
 bad "at s = 0.75, t = 0" m x 's' 't' 'sqrt(.5 - s)' 4 2
+bad "at s = 0.75, t = 0" m x 's' 't' 'sqrt(.5 - s)' 4 2 -s
 bad "y(s,t) expression" m x 's' ')' 't' 2 2
 bad "undefined" m x 's' 't' 'f(s)' 2 2
 bad "m" m x 's' 't' '0' 0 2
