@@ -401,9 +401,9 @@ print_smooth_tri(const char *mat, const char *name, long id, const grid *g,
 	printf("\n%s texfunc %s.t%ld\n4 sm_dx sm_dy sm_dz smooth.cal\n0\n17\n",
 	    mat, name, id);
 	printf("\t%.17g %.17g %.17g %.17g\n", w1.x, w1.y, w1.z,
-	    -v3_dot(v[0], w1));
+	    0.0 - v3_dot(v[0], w1));
 	printf("\t%.17g %.17g %.17g %.17g\n", w2.x, w2.y, w2.z,
-	    -v3_dot(v[0], w2));
+	    0.0 - v3_dot(v[0], w2));
 	for (k = 0; k < 3; k++)
 		printf("\t%.12g %.12g %.12g\n", vn[k].x, vn[k].y, vn[k].z);
 	printf("\n%s.t%ld polygon %s.%ld\n0\n0\n9\n", name, id, name, id);
