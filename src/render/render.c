@@ -117,6 +117,14 @@ make_polygon(rt_prim *p, const scene_prim *sp, double *pv)
 	p->area = fabs(area) / 2;
 }
 
+/* Does a texture apply to a surface whose chain starts at modifier m and
+ * ends at material mat (between them, or modifying the material)? */
+static int
+has_texture(const scene *s, int m, int mat)
+{
+	return m != mat || (mat >= 0 && s->mat[mat].modifier >= 0);
+}
+
 static int
 build_prims(render_ctx *c, err_rec *e)
 {
@@ -138,7 +146,8 @@ build_prims(render_ctx *c, err_rec *e)
 		rt_prim *p = &c->prims[n];
 
 		p->surf = i;
-		p->mat = sp->modifier;
+		p->mat = scene_chain_material(s, sp->modifier);
+		p->textured = has_texture(s, sp->modifier, p->mat);
 		switch (sp->kind) {
 		case SCENE_SPHERE:
 		case SCENE_BUBBLE:
@@ -217,8 +226,14 @@ build_mats(render_ctx *c, err_rec *e)
 	c->mats = calloc((size_t)s->nmat + 1, sizeof *c->mats);
 	if (c->mats == NULL)
 		return err_set(e, ERR_NOMEM, "out of memory for materials");
-	for (i = 0; i < s->nsurf; i++)
-		c->mats[s->surf[i].modifier].used = 1;
+	/* used: every modifier on a surface's chain, including the
+	 * textures that modify its material */
+	for (i = 0; i < s->nsurf; i++) {
+		int m;
+
+		for (m = s->surf[i].modifier; m >= 0; m = s->mat[m].modifier)
+			c->mats[m].used = 1;
+	}
 	for (i = 0; i < s->nmat; i++) {
 		const scene_prim *sp = &s->mat[i];
 		rt_mat *m = &c->mats[i];
@@ -252,6 +267,9 @@ build_mats(render_ctx *c, err_rec *e)
 			break;
 		case SCENE_BRTDFUNC:
 			m->kind = RT_BRTDFUNC;
+			break;
+		case SCENE_TEXFUNC:
+			m->kind = RT_TEXFUNC;
 			break;
 		default:
 			return err_set_at(e, ERR_INPUT, sp->loc.file, sp->loc.line,
@@ -289,14 +307,15 @@ build_sources(render_ctx *c, err_rec *e)
 		return err_set(e, ERR_NOMEM, "out of memory for light sources");
 	for (i = 0; i < s->nsurf; i++) {
 		const scene_prim *sp = &s->surf[i];
-		const rt_mat *m = &c->mats[sp->modifier];
+		int mi = scene_chain_material(s, sp->modifier);
+		const rt_mat *m = &c->mats[mi];
 		rt_source src;
 		int this_prim = prim;
 
 		memset(&src, 0, sizeof src);
 		if (sp->kind != SCENE_SOURCE)
 			prim++;
-		src.mat = sp->modifier;
+		src.mat = mi;
 		src.def = sp;
 		src.skip_from = -1;
 		if (sp->kind == SCENE_SOURCE) {

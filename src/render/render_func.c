@@ -1,8 +1,9 @@
 /*
- * render_func.c -- plasfunc, metfunc and BRTDfunc through the .cal
- * evaluator.  Each material gets its own linked program (its function file
- * plus, for BRTDfunc, its six coefficient expressions as variables, which
- * the evaluator caches per ray as Radiance does); each thread gets one
+ * render_func.c -- plasfunc, metfunc, BRTDfunc and texfunc through the .cal
+ * evaluator.  Each material or texture gets its own linked program (its
+ * function file plus, for BRTDfunc, its six coefficient expressions and,
+ * for texfunc, its three perturbation expressions as variables, which the
+ * evaluator caches per ray as Radiance does); each thread gets one
  * evaluation state per program.
  */
 #include "render_func.h"
@@ -27,11 +28,16 @@ static const char *const coef_names[6] = {
 	"vtrace.rtrns", "vtrace.gtrns", "vtrace.btrns"
 };
 
+static const char *const pert_names[3] = {
+	"vtrace.xpert", "vtrace.ypert", "vtrace.zpert"
+};
+
 struct rt_func {
 	cal_prog *prog;
 	int fn[3];              /* function per channel, -1 for "0" */
 	int same[3];            /* channel whose value this one copies */
-	int coef[6];            /* BRTDfunc coefficient variables, -1 for "0" */
+	int coef[6];            /* BRTDfunc coefficient variables, texfunc
+				   perturbation (the first three), -1 for "0" */
 	int var[V_COUNT];
 };
 
@@ -47,7 +53,7 @@ static int
 is_func(const rt_mat *m)
 {
 	return m->kind == RT_PLASFUNC || m->kind == RT_METFUNC ||
-		m->kind == RT_BRTDFUNC;
+		m->kind == RT_BRTDFUNC || m->kind == RT_TEXFUNC;
 }
 
 static void
@@ -83,9 +89,12 @@ static int
 prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 {
 	const scene_prim *d = m->def;
-	int brtd = m->kind == RT_BRTDFUNC, nfixed = brtd ? 10 : 2, i, rc;
+	int brtd = m->kind == RT_BRTDFUNC, tex = m->kind == RT_TEXFUNC;
+	int nfixed = brtd ? 10 : tex ? 4 : 2, nexpr = brtd ? 6 : tex ? 3 : 0;
+	const char *const *expr_names = tex ? pert_names : coef_names;
 	const char *file = d->str[nfixed - 1];
 	struct rt_func *f;
+	int i, rc;
 
 	if (d->nstr > nfixed)
 		return err_set_at(e, ERR_INPUT, d->loc.file, d->loc.line,
@@ -104,25 +113,23 @@ prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 	if (strcmp(file, ".") != 0 &&
 	    (rc = cal_prog_load_file(f->prog, file, e)) != ERR_OK)
 		return mat_error(m, e, rc);
-	if (brtd) {
-		for (i = 0; i < 6; i++) {
-			char name[64], *text;
-			size_t len = strlen(d->str[i]) + 32;
+	for (i = 0; i < nexpr; i++) {
+		char name[64], *text;
+		size_t len = strlen(d->str[i]) + 32;
 
-			if (strchr(d->str[i], ';') != NULL)
-				return err_set_at(e, ERR_INPUT, d->loc.file,
-					d->loc.line, "BRTDfunc '%s': ';' in expression '%s'",
-					d->name, d->str[i]);
-			text = malloc(len);
-			if (text == NULL)
-				return err_set(e, ERR_NOMEM, "out of memory");
-			snprintf(text, len, "%s = %s;", coef_names[i], d->str[i]);
-			snprintf(name, sizeof name, "%s:%ld", d->loc.file, d->loc.line);
-			rc = cal_prog_load_string(f->prog, name, text, e);
-			free(text);
-			if (rc != ERR_OK)
-				return mat_error(m, e, rc);
-		}
+		if (strchr(d->str[i], ';') != NULL)
+			return err_set_at(e, ERR_INPUT, d->loc.file, d->loc.line,
+				"%s '%s': ';' in expression '%s'",
+				scene_kind_name(d->kind), d->name, d->str[i]);
+		text = malloc(len);
+		if (text == NULL)
+			return err_set(e, ERR_NOMEM, "out of memory");
+		snprintf(text, len, "%s = %s;", expr_names[i], d->str[i]);
+		snprintf(name, sizeof name, "%s:%ld", d->loc.file, d->loc.line);
+		rc = cal_prog_load_string(f->prog, name, text, e);
+		free(text);
+		if (rc != ERR_OK)
+			return mat_error(m, e, rc);
 	}
 	if ((rc = cal_prog_link(f->prog, e)) != ERR_OK)
 		return mat_error(m, e, rc);
@@ -135,7 +142,7 @@ prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 
 		f->same[i] = i;
 		f->fn[i] = -1;
-		if (strcmp(name, "0") == 0)
+		if (tex || strcmp(name, "0") == 0)
 			continue;
 		for (j = 0; j < i; j++)
 			if (strcmp(name, brtd ? d->str[6 + j] : d->str[0]) == 0)
@@ -147,11 +154,11 @@ prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 	}
 	for (i = 0; i < 6; i++) {
 		f->coef[i] = -1;
-		if (!brtd || strcmp(d->str[i], "0") == 0)
+		if (i >= nexpr || strcmp(d->str[i], "0") == 0)
 			continue;
-		if ((f->coef[i] = cal_prog_variable(f->prog, coef_names[i], e)) < 0)
+		if ((f->coef[i] = cal_prog_variable(f->prog, expr_names[i], e)) < 0)
 			return mat_error(m, e, f->coef[i]);
-		if (i >= 3)
+		if (brtd && i >= 3)
 			c->has_trans = 1;
 	}
 	for (i = 0; i < (int)cal_prog_warning_count(f->prog); i++)
@@ -309,6 +316,28 @@ rt_func_coef(rt_thread *t, const rt_mat *m, int shadow, int which,
 			return -1;
 		}
 	}
+	return 0;
+}
+
+int
+rt_func_tex(rt_thread *t, const rt_mat *m, const rt_func_ray *r, vec3 *pert)
+{
+	const struct rt_func *fn = m->func;
+	double v[3] = { 0, 0, 0 };
+	cal_state *st;
+	int i;
+
+	*pert = v3(0, 0, 0);
+	if (rt_func_set_ray(t, m, 0, r) != 0 || (st = state_of(t, m, 0)) == NULL)
+		return -1;
+	for (i = 0; i < 3; i++) {
+		err_rec e;
+
+		if (fn->coef[i] >= 0 &&
+		    cal_eval_var(st, fn->coef[i], &v[i], &e) != ERR_OK)
+			return -1;
+	}
+	*pert = v3(v[0], v[1], v[2]);
 	return 0;
 }
 

@@ -1,7 +1,7 @@
 /*
- * render_func.h -- plasfunc, metfunc and BRTDfunc through the .cal
- * evaluator: the ray variables a function sees and the calls the shader
- * makes.
+ * render_func.h -- plasfunc, metfunc, BRTDfunc and texfunc through the
+ * .cal evaluator: the ray variables a function sees and the calls the
+ * shader makes.
  */
 #ifndef GONIO_RENDER_FUNC_H
 #define GONIO_RENDER_FUNC_H
@@ -35,6 +35,11 @@ int rt_func_brdf(rt_thread *t, const rt_mat *m, vec3 l, double omega,
  * straight transmission (rtrns gtrns btrns).  Nonzero on a compute error. */
 int rt_func_coef(rt_thread *t, const rt_mat *m, int shadow, int which,
 	double c[3]);
+
+/* The normal perturbation of texfunc m for the ray r (r->np the normal
+ * as perturbed so far); nonzero, with *pert zero, on a compute error. */
+int rt_func_tex(rt_thread *t, const rt_mat *m, const rt_func_ray *r,
+	vec3 *pert);
 
 /* Does material m let shadow rays through (BRTDfunc transmission)? */
 int rt_func_transmits(const rt_mat *m);

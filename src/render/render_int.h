@@ -54,6 +54,7 @@ typedef struct rt_prim {
 	int kind;
 	int surf;               /* scene surface */
 	int mat;                /* scene material (= render material) */
+	int textured;           /* textures perturb its normal */
 	int inward;             /* bubble, cup, tube: normal toward the axis */
 	int flat;               /* polygon or ring */
 	vec3 c;                 /* centre; cone: p0; polygon: first vertex */
@@ -113,7 +114,7 @@ void rt_frame(vec3 n, vec3 *u, vec3 *v);
 
 enum rt_mat_kind {
 	RT_PLASTIC, RT_METAL, RT_MIRROR, RT_LIGHT, RT_GLOW, RT_PLASFUNC,
-	RT_METFUNC, RT_BRTDFUNC
+	RT_METFUNC, RT_BRTDFUNC, RT_TEXFUNC
 };
 
 struct rt_func;
@@ -126,7 +127,7 @@ typedef struct rt_mat {
 	double emit[3];         /* light, glow */
 	double maxrad;          /* glow */
 	int used;               /* some surface uses it */
-	struct rt_func *func;   /* plasfunc, metfunc, BRTDfunc */
+	struct rt_func *func;   /* plasfunc, metfunc, BRTDfunc, texfunc */
 } rt_mat;
 
 enum rt_src_kind { RT_SRC_SPHERE, RT_SRC_POLYGON, RT_SRC_RING, RT_SRC_CYLINDER,

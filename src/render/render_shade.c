@@ -21,6 +21,24 @@ typedef struct shade_pt {
 	int flat;
 } shade_pt;
 
+/*
+ * The mirror direction about the shading normal (pdot its cosine with
+ * the ray, perhaps floored); when a texture has bent
+ * that normal so far that the ray would go into the surface, about the
+ * surface's own normal instead (as Radiance does).
+ */
+static vec3
+mirror_dir(const shade_pt *sp, double pdot)
+{
+	vec3 r = v3_add(sp->d, v3_scale(sp->n, 2 * pdot));
+	vec3 side = sp->rod < 0 ? v3_scale(sp->ng, -1) : sp->ng;
+
+	if (v3_dot(r, side) <= RT_FTINY)
+		r = v3_add(sp->d, v3_scale(side, 2 * fabs(sp->rod)));
+	v3_normalize(&r);
+	return r;
+}
+
 /* Coefficient (times omega) of a source sample in direction l. */
 typedef void (*dir_fn)(rt_thread *t, void *ctx, vec3 l, double omega,
 	double coef[3]);
@@ -387,10 +405,9 @@ shade_normal(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 
 	if (nd.refl && nd.pure) {
 		double w = weight * rt_bright(nd.scol), rgb[3];
-		vec3 r = v3_add(sp->d, v3_scale(sp->n, 2 * pdot));
+		vec3 r = mirror_dir(sp, pdot);
 
 		if (child_ok(c, depth, w)) {
-			v3_normalize(&r);
 			t->st.specular++;
 			rt_trace(t, sp->p, r, depth + 1, w, crtype, abdepth,
 				spawn_skip(sp), rgb);
@@ -545,10 +562,9 @@ shade_func(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 		if (rok && (rc[0] > RT_FTINY || rc[1] > RT_FTINY ||
 		    rc[2] > RT_FTINY)) {
 			double w = weight * rt_bright(rc);
-			vec3 r = v3_add(sp->d, v3_scale(sp->n, 2 * sp->pdot));
+			vec3 r = mirror_dir(sp, sp->pdot);
 
 			if (child_ok(c, depth, w)) {
-				v3_normalize(&r);
 				t->st.specular++;
 				rt_trace(t, sp->p, r, depth + 1, w, crtype, abdepth,
 					spawn_skip(sp), rgb);
@@ -594,6 +610,60 @@ escape(rt_thread *t, vec3 dir, int crtype, double out[3])
 	}
 }
 
+/*
+ * Textures (texfunc) perturb the shading normal, as Radiance does: those
+ * between the surface and its material first, then those modifying the
+ * material; each sees the normal perturbed so far (NxP), and their sum is
+ * added to the surface normal.  A perturbed normal that would turn the
+ * surface's side toward the ray around is mirrored across the plane
+ * normal to the ray.  The geometric normal (sp->ng, sp->rod) stays.
+ */
+static void
+apply_textures(rt_thread *t, const rt_prim *p, shade_pt *sp)
+{
+	const render_ctx *c = t->c;
+	const scene *s = c->s;
+	vec3 pert = v3(0, 0, 0), pn = sp->ng;
+	double newdot;
+	int pass, m;
+
+	for (pass = 0; pass < 2; pass++) {
+		m = pass == 0 ? s->surf[p->surf].modifier : s->mat[p->mat].modifier;
+		for (; m >= 0 && c->mats[m].kind == RT_TEXFUNC;
+		    m = s->mat[m].modifier) {
+			rt_func_ray r;
+			vec3 dp, sum;
+
+			memset(&r, 0, sizeof r);
+			r.d = sp->d;
+			r.p = sp->p;
+			r.n = sp->ng;
+			r.rdot = sp->rod;
+			r.np = pn;
+			r.rdotp = -v3_dot(sp->d, pn);
+			r.col[0] = r.col[1] = r.col[2] = 1;
+			r.t = sp->t;
+			if (rt_func_tex(t, &c->mats[m], &r, &dp) != 0)
+				continue;       /* a compute error: no perturbation */
+			pert = v3_add(pert, dp);
+			sum = v3_add(sp->ng, pert);
+			pn = v3_normalize(&sum) == 0 ? sum : sp->ng;
+		}
+	}
+	newdot = -v3_dot(sp->d, pn);
+	if ((newdot > 0) != (sp->rod > 0)) {
+		pn = v3_add(pn, v3_scale(sp->d, 2 * newdot));
+		newdot = -newdot;
+	}
+	if (sp->rod < 0) {
+		sp->n = v3_scale(pn, -1);
+		sp->pdot = -newdot;
+	} else {
+		sp->n = pn;
+		sp->pdot = newdot;
+	}
+}
+
 void
 rt_trace(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,
 	int crtype, int abdepth, int skip, double out[3])
@@ -626,6 +696,8 @@ rt_trace(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,
 		sp.n = sp.ng;
 		sp.pdot = sp.rod;
 	}
+	if (p->textured && m->kind != RT_LIGHT && m->kind != RT_GLOW)
+		apply_textures(t, p, &sp);
 	switch (m->kind) {
 	case RT_LIGHT:
 	case RT_GLOW:
@@ -639,8 +711,7 @@ rt_trace(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,
 
 		if (sp.rod < 0 || !child_ok(c, depth, w))
 			return;         /* the back of a mirror is black */
-		r = v3_add(dir, v3_scale(sp.ng, 2 * sp.rod));
-		v3_normalize(&r);
+		r = mirror_dir(&sp, sp.pdot);
 		t->st.specular++;
 		rt_trace(t, sp.p, r, depth + 1, w, crtype, abdepth,
 			spawn_skip(&sp), rgb);

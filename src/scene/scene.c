@@ -39,6 +39,7 @@ static const kind_info kinds[] = {
 	{ "plasfunc", SCENE_PLASFUNC, 2, -1, 4, -1 },
 	{ "metfunc",  SCENE_METFUNC,  2, -1, 4, -1 },
 	{ "BRTDfunc", SCENE_BRTDFUNC, 10, -1, 9, -1 },
+	{ "texfunc",  SCENE_TEXFUNC,  4, -1, 0, -1 },
 	{ "sphere",   SCENE_SPHERE,   0, 0, 4, 4 },
 	{ "bubble",   SCENE_BUBBLE,   0, 0, 4, 4 },
 	{ "polygon",  SCENE_POLYGON,  0, 0, 9, -1 },
@@ -55,7 +56,7 @@ static const char *const unsupported[] = {
 	"trans", "glass", "dielectric", "interface", "plastic2", "metal2",
 	"trans2", "spotlight", "illum", "mist", "antimatter", "prism1",
 	"prism2", "plasdata", "metdata", "transfunc", "transdata", "BSDF",
-	"aBSDF", "ashik2", "WGMDfunc", "texfunc", "texdata", "colorfunc",
+	"aBSDF", "ashik2", "WGMDfunc", "texdata", "colorfunc",
 	"brightfunc", "colordata", "brightdata", "colorpict", "colortext",
 	"brighttext", "mixfunc", "mixdata", "mixpict", "mixtext", "instance",
 	"mesh", "alias",
@@ -92,6 +93,21 @@ int
 scene_kind_is_material(scene_kind k)
 {
 	return k < SCENE_FIRST_SURFACE;
+}
+
+int
+scene_kind_is_texture(scene_kind k)
+{
+	return k == SCENE_TEXFUNC;
+}
+
+int
+scene_chain_material(const scene *s, int m)
+{
+	/* chains only point back to earlier entries, so this ends */
+	while (m >= 0 && scene_kind_is_texture(s->mat[m].kind))
+		m = s->mat[m].modifier;
+	return m;
 }
 
 void
@@ -629,16 +645,22 @@ read_prim(reader *r, const word *modw)
 				"undefined modifier '%s'", mq);
 			goto fail;
 		}
-		if (scene_kind_is_material(ki->kind)) {
+		if (scene_kind_is_material(ki->kind) &&
+		    !scene_kind_is_texture(ki->kind) &&
+		    !scene_kind_is_texture(r->s->mat[p.modifier].kind)) {
 			rc = err_set_at(r->e, ERR_INPUT, r->file, modw->line,
-				"%s '%s' is modified by '%s': patterns and textures "
-				"are not supported", ki->name, q, mq);
+				"%s '%s' is modified by %s '%s': only a texture "
+				"may modify a material", ki->name, q,
+				scene_kind_name(r->s->mat[p.modifier].kind), mq);
 			goto fail;
 		}
 	}
-	if (!scene_kind_is_material(ki->kind) && p.modifier < 0) {
+	if (!scene_kind_is_material(ki->kind) &&
+	    scene_chain_material(r->s, p.modifier) < 0) {
 		rc = err_set_at(r->e, ERR_INPUT, r->file, modw->line,
-			"%s '%s' has no material (void)", ki->name, q);
+			p.modifier < 0 ? "%s '%s' has no material (void)" :
+			"%s '%s' has no material: its modifiers end in void",
+			ki->name, q);
 		goto fail;
 	}
 

@@ -17,8 +17,15 @@
  *	materials  plastic metal (5 reals), mirror (3), light (3), glow (4),
  *	           plasfunc metfunc (2+ strings, 4+ reals),
  *	           BRTDfunc (10+ strings, 9+ reals)
+ *	textures   texfunc (4+ strings, any reals): a normal perturbation
  *	surfaces   sphere bubble (4), polygon (3n, n >= 3), cone cup (8),
  *	           cylinder tube (7), ring (8), source (4)
+ *
+ * Materials and textures share one list of modifiers.  A texture's
+ * modifier is void or another modifier, a material's is void or a texture
+ * (a material modifying a material is refused), and a surface's chain of
+ * modifiers must end in a material: its textures apply to it, surface side
+ * first, then those modifying the material, as in Radiance.
  *
  * Every number is parsed strictly (whole token, finite); argument counts
  * and geometric sanity (positive radii, non-degenerate polygons) are
@@ -41,6 +48,8 @@ typedef enum scene_kind {
 	/* materials */
 	SCENE_PLASTIC, SCENE_METAL, SCENE_MIRROR, SCENE_LIGHT, SCENE_GLOW,
 	SCENE_PLASFUNC, SCENE_METFUNC, SCENE_BRTDFUNC,
+	/* textures (in the modifiers' list) */
+	SCENE_TEXFUNC,
 	/* surfaces */
 	SCENE_SPHERE, SCENE_BUBBLE, SCENE_POLYGON, SCENE_CONE, SCENE_CUP,
 	SCENE_CYLINDER, SCENE_TUBE, SCENE_RING, SCENE_SOURCE,
@@ -58,7 +67,8 @@ typedef struct scene_loc {
 typedef struct scene_prim {
 	scene_kind kind;
 	char *name;
-	int modifier;           /* index into the scene's materials, -1 void */
+	int modifier;           /* index into the scene's modifiers (mat), -1
+				   void */
 	scene_loc loc;
 	int nstr;
 	char **str;
@@ -103,7 +113,13 @@ int scene_read_text(scene *s, const char *text, size_t len,
 
 /* Type name as written in scene files ("plastic"). */
 const char *scene_kind_name(scene_kind k);
+/* A modifier: a material or a texture (kept in the scene's mat list). */
 int scene_kind_is_material(scene_kind k);
+int scene_kind_is_texture(scene_kind k);
+
+/* The material that ends the modifier chain starting at mat index m (the
+ * first entry that is not a texture), or -1 when it ends in void. */
+int scene_chain_material(const scene *s, int m);
 
 /* Index of the latest material called name, or -1. */
 int scene_find_material(const scene *s, const char *name);

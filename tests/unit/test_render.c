@@ -716,6 +716,131 @@ test_setup_errors(void **state)
 	}
 }
 
+/* ---- textures ------------------------------------------------------- */
+
+/*
+ * A texfunc bends the shading normal: the floor with a constant
+ * perturbation p shades as radiance.md section 2 says a plastic does with
+ * normal n' = (0, 0, 1) + p normalised (the flat floor's lobe still
+ * widened by the source, as Radiance does for plastic), whether the
+ * texture sits between the surface and its material, modifies the
+ * material, or is split over a chain of two; a perturbation that would
+ * turn the floor's face away from the viewer is mirrored across the plane
+ * normal to the ray.  Without a texture the same floor shades with
+ * (0, 0, 1).
+ */
+static void
+test_texfunc(void **state)
+{
+	static const struct {
+		const char *mods;       /* defines 'mat' for the floor */
+		double px, py;          /* the whole perturbation */
+	} cases[] = {
+		{ "void plastic pl 0 0 5 0.7 0.5 0.3 0.05 0.05\n"
+		  "pl texfunc mat 4 A1 A2 A3 . 0 3 0.2 -0.1 0\n", 0.2, -0.1 },
+		{ "void texfunc tilt 4 A1 A2 0 . 0 2 0.2 -0.1\n"
+		  "tilt plastic mat 0 0 5 0.7 0.5 0.3 0.05 0.05\n", 0.2, -0.1 },
+		{ "void texfunc t2 4 0.05 -0.3 0 . 0 0\n"
+		  "t2 plastic pl 0 0 5 0.7 0.5 0.3 0.05 0.05\n"
+		  "pl texfunc t1 4 0.1 0.1 0 . 0 0\n"
+		  "t1 texfunc mat 4 0.05 0.1 0 . 0 0\n", 0.2, -0.1 },
+		{ "void plastic mat 0 0 5 0.7 0.5 0.3 0.05 0.05\n", 0, 0 },
+		/* bent away from the viewer: the rule's mirror image */
+		{ "void plastic pl 0 0 5 0.7 0.5 0.3 0.05 0.05\n"
+		  "pl texfunc mat 4 A1 A2 A3 . 0 3 0 1.8 0\n", 0, 1.8 },
+	};
+	double C[3] = { 0.7, 0.5, 0.3 }, L = 5000, sp = 0.05;
+	double half = 1.0 / 2 * NUM_DEGREE, omega = 2 * NUM_PI * (1 - cos(half));
+	double a2 = 0.05 * 0.05 + omega / (4 * NUM_PI);
+	vec3 l = v3(0, -0.6, 0.8), p = v3(0.3, 0.4, 0), dir;
+	size_t i;
+
+	(void)state;
+	dir = v3(0.05, -0.6, -0.75);
+	v3_normalize(&dir);
+	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		vec3 n = v3(cases[i].px, cases[i].py, 1), v = v3_scale(dir, -1);
+		double rgb[3], newdot, fs;
+		char text[2048];
+		fixture f;
+		int k;
+
+		v3_normalize(&n);
+		newdot = v3_dot(n, v);
+		if (newdot <= 0) {      /* mirrored across the plane normal to d */
+			n = v3_add(n, v3_scale(dir, 2 * newdot));
+			assert_true(v3_dot(n, v) > 0);
+		}
+		fs = gmd_formula(l, v, n, a2);
+		snprintf(text, sizeof text, "%s"
+			"mat polygon floor 0 0 12 -10 -10 0 10 -10 0 10 10 0 -10 10 0\n"
+			"void light sun 0 0 3 %g %g %g\n"
+			"sun source s 0 0 4 0 -0.6 0.8 1\n", cases[i].mods, L, L, L);
+		setup(&f, text, NULL);
+		trace_mean(&f, v3_sub(p, v3_scale(dir, 4)), dir, 1, rgb);
+		for (k = 0; k < 3; k++) {
+			double want = L * omega * fmax(v3_dot(l, n), 0) *
+				(C[k] * (1 - sp) / NUM_PI + sp * fs);
+
+			assert_close(rgb[k], want, 1e-12, 1e-9);
+		}
+		teardown(&f);
+	}
+}
+
+/* What a texture may and may not be, with file and line. */
+static void
+test_texfunc_errors(void **state)
+{
+	static const struct {
+		const char *text;
+		int render;             /* the error comes from render_new */
+		long line;
+		const char *fragment;
+	} cases[] = {
+		{ "void plastic a 0 0 5 1 1 1 0 0\na plastic b 0 0 5 1 1 1 0 0\n",
+			0, 2, "only a texture may modify a material" },
+		{ "void texfunc t 4 0 0 0 . 0 0\nt polygon p 0 0 9 0 0 0 1 0 0 0 1 0\n",
+			0, 2, "its modifiers end in void" },
+		{ "void texfunc t 3 0 0 0 0 0\n", 0, 1, "at least 4 string" },
+		{ "void plastic a 0 0 5 1 1 1 0 0\n"
+		  "a texfunc t 5 0 0 0 . rotz 0 0\n"
+		  "t polygon p 0 0 9 0 0 0 1 0 0 0 1 0\n", 1, 2, "transform" },
+		{ "void plastic a 0 0 5 1 1 1 0 0\n"
+		  "a texfunc t 4 nowhere 0 0 . 0 0\n"
+		  "t polygon p 0 0 9 0 0 0 1 0 0 0 1 0\n", 1, 2, "nowhere" },
+	};
+	size_t i;
+
+	(void)state;
+	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		render_opts o;
+		render_ctx *c = NULL;
+		scene s;
+		err_rec e;
+		int rc;
+
+		render_opts_default(&o);
+		scene_init(&s);
+		rc = scene_read_text(&s, cases[i].text, strlen(cases[i].text),
+			"t.rad", NULL, &e);
+		if (cases[i].render) {
+			assert_int_equal(rc, ERR_OK);
+			rc = render_new(&c, &s, &o, &e);
+		}
+		assert_int_equal(rc, ERR_INPUT);
+		/* an expression's own errors are placed as file:line:column of
+		 * the string, named after the texture's line */
+		if (e.line != cases[i].line &&
+		    !(strstr(e.file, ":2") != NULL && cases[i].line == 2))
+			fail_msg("case %zu: at %s:%ld", i, e.file, e.line);
+		if (strstr(e.msg, cases[i].fragment) == NULL)
+			fail_msg("case %zu: '%s'", i, e.msg);
+		render_free(c);
+		scene_free(&s);
+	}
+}
+
 /* What the analysis switches off. */
 static void
 test_plan(void **state)
@@ -798,6 +923,8 @@ main(void)
 		cmocka_unit_test(test_thread_independence),
 		cmocka_unit_test(test_plasfunc_metfunc),
 		cmocka_unit_test(test_brtdfunc),
+		cmocka_unit_test(test_texfunc),
+		cmocka_unit_test(test_texfunc_errors),
 		cmocka_unit_test(test_setup_errors),
 		cmocka_unit_test(test_plan),
 		cmocka_unit_test(test_simulate_all),

@@ -84,6 +84,38 @@ test_latest_definition_wins(void **state)
 	scene_free(&s);
 }
 
+/* Textures share the modifiers' list; a surface's chain ends in its
+ * material, whichever side of the material the textures are on. */
+static void
+test_texture_chains(void **state)
+{
+	static const char text[] =
+		"void texfunc t0 4 0 0 0 . 0 0\n"
+		"t0 plastic red 0 0 5 1 0 0 0 0\n"
+		"red texfunc t1 4 0 0 0 . 0 1 5\n"
+		"t1 texfunc t2 4 0 0 0 . 0 0\n"
+		"t2 polygon p 0 0 9 0 0 0 1 0 0 0 1 0\n"
+		"red sphere s 0 0 4 0 0 0 1\n";
+	scene s;
+	err_rec e;
+
+	(void)state;
+	scene_init(&s);
+	assert_int_equal(scene_read_text(&s, text, strlen(text), "t.rad", NULL,
+		&e), ERR_OK);
+	assert_int_equal(s.nmat, 4);
+	assert_int_equal(s.mat[2].kind, SCENE_TEXFUNC);
+	assert_true(scene_kind_is_material(SCENE_TEXFUNC));
+	assert_true(scene_kind_is_texture(SCENE_TEXFUNC));
+	assert_false(scene_kind_is_texture(SCENE_PLASTIC));
+	assert_int_equal(s.mat[2].nreal, 1);
+	assert_int_equal(scene_chain_material(&s, s.surf[0].modifier), 1);
+	assert_int_equal(scene_chain_material(&s, s.surf[1].modifier), 1);
+	assert_int_equal(scene_chain_material(&s, 0), -1);
+	assert_int_equal(scene_chain_material(&s, -1), -1);
+	scene_free(&s);
+}
+
 /* Malformed input: the reader must refuse with ERR_INPUT at the line named
  * and say something containing the fragment. */
 static const struct bad_case {
@@ -95,6 +127,11 @@ static const struct bad_case {
 	{ "void glass g 0 0 3 1 1 1\n", 1, "type 'glass' is not supported" },
 	{ "\nnone sphere s 0 0 4 0 0 0 1\n", 2, "undefined modifier 'none'" },
 	{ "void sphere s 0 0 4 0 0 0 1\n", 1, "has no material" },
+	{ "void texfunc t 4 0 0 0 . 0 0\nt sphere s 0 0 4 0 0 0 1\n", 2,
+		"its modifiers end in void" },
+	{ "void plastic a 0 0 5 1 1 1 0 0\na metal b 0 0 5 1 1 1 0 0\n", 2,
+		"only a texture may modify a material" },
+	{ "void texfunc t 2 0 0 0 0\n", 1, "at least 4 string" },
 	{ "void plastic m 0 0 4 1 1 1 0\n", 1, "takes 5 real arguments, not 4" },
 	{ "void plastic m 0 0 6 1 1 1 0 0 0\n", 1, "takes 5 real" },
 	{ "void plastic m 1 x 0 5 1 1 1 0 0\n", 1, "takes 0 string" },
@@ -135,7 +172,7 @@ static const struct bad_case {
 	{ "void BRTDfunc b 9 0 0 0 0 0 0 f f f 0 9 1 2 3 4 5 6 7 8 9\n", 1,
 		"at least 10 string" },
 	{ "void plastic a 0 0 5 1 1 1 0 0\na plastic b 0 0 5 1 1 1 0 0\n", 2,
-		"patterns and textures" },
+		"modified by plastic 'a'" },
 	{ "!genrev m v 'z(t)' 'r(t)' 4\n", 1,
 		"'!genrev m v 'z(t)' 'r(t)' 4' runs a command; use "
 		"-allow-commands to permit it" },
@@ -359,6 +396,7 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_good_scene),
 		cmocka_unit_test(test_latest_definition_wins),
+		cmocka_unit_test(test_texture_chains),
 		cmocka_unit_test(test_bad_inputs),
 		cmocka_unit_test(test_nul_bytes),
 		cmocka_unit_test(test_long_lines),
