@@ -78,7 +78,7 @@ bad "nseg" m x 't' 't' 0
 bad "nseg" m x 't' 't' 2x
 bad "undefined" m x 'zz(t)' 't' 4
 bad "z(t) expression" m x 't +' 't' 4
-bad "unknown option '-s'" m x 't' 't' 4 -s
+bad "unknown option '-q'" m x 't' 't' 4 -q
 bad "-t needs 3 values" m x 't' 't' 4 -t 1 2
 bad "at t = 0" m x 'sqrt(t - .5)' 't' 4
 revolve m x 't' 't' 4 -f nope.cal > out 2> err
