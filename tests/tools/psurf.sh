@@ -104,6 +104,23 @@ done
 grep -q texfunc o1.rad && cmp -s o1.rad o2.rad && cmp -s o1.rad o3.rad ||
 	fail "-s at different places gives different output"
 
+# rendered by vtrace, the smoothed ball is much closer to the true sphere
+# than the faceted one (a view inside the outline, so only shading
+# counts): RMS relative errors measured 0.19 faceted, 0.018 smoothed
+ball="'cos(2*PI*s)*sin(PI*t)' 'sin(2*PI*s)*sin(PI*t)' '-cos(PI*t)' 16 8"
+eval "psurf red ball $ball" > facet.rad && eval "psurf red ball $ball -s" > smooth.rad ||
+	fail "ball"
+echo 'red sphere ball 0 0 4 0 0 0 1' > exact.rad
+printf 'void plastic red 0 0 5 .6 .2 .1 0 0\nvoid light l 0 0 3 300 300 300\nl sphere lamp 0 0 4 4 -6 5 .5\n' > ml.rad
+for f in exact facet smooth; do
+	RAYPATH="$TOP/cal" vtrace -vp 0 -5 0 -vd 0 1 0 -vh 14 -vv 14 -x 48 -y 48 \
+		-o $f.hdr ml.rad $f.rad || fail "vtrace $f"
+done
+ef=$(pcompare facet.hdr exact.hdr | awk '{ print $3 }')
+es=$(pcompare smooth.hdr exact.hdr | awk '{ print $3 }')
+awk -v f="$ef" -v s="$es" 'BEGIN { exit !(f > .1 && s < .03 && s < f / 5) }' ||
+	fail "smoothed ball: rel_rmse $es, faceted $ef"
+
 bad() {   # message fragment, arguments...
 	frag=$1; shift
 	psurf "$@" > out 2> err
