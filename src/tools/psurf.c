@@ -1,7 +1,8 @@
 /*
  * psurf -- a parametric surface x(s,t), y(s,t), z(s,t) as Radiance
  * polygons over an m by n grid, with expressions in the .cal language
- * (the scheme of Radiance's gensurf).
+ * (the scheme of Radiance's gensurf); with -s, triangles whose shading
+ * normals a texfunc with cal/smooth.cal interpolates.
  */
 #include <math.h>
 #include <stdio.h>
