@@ -3,8 +3,11 @@
  * evaluator.  Each material or texture gets its own linked program (its
  * function file plus, for BRTDfunc, its six coefficient expressions and,
  * for texfunc, its three perturbation expressions as variables, which the
- * evaluator caches per ray as Radiance does); each thread gets one
- * evaluation state per program.
+ * evaluator caches per ray as Radiance does); modifiers that differ only
+ * in their real arguments share one program (a smoothed mesh has a
+ * texfunc per triangle).  Each thread gets evaluation states per function
+ * material, and one per texture program: a texture is evaluated at once,
+ * never interleaved with another.
  */
 #include "render_func.h"
 
@@ -39,6 +42,7 @@ struct rt_func {
 	int coef[6];            /* BRTDfunc coefficient variables, texfunc
 				   perturbation (the first three), -1 for "0" */
 	int var[V_COUNT];
+	int owner;              /* the material that made the program */
 };
 
 /* Per-thread: two states per material (NULL for other materials), one
@@ -85,6 +89,20 @@ mat_error(const rt_mat *m, err_rec *e, int rc)
 	return rc;
 }
 
+/* Same type, function file and strings: the same program. */
+static int
+same_program(const scene_prim *a, const scene_prim *b)
+{
+	int i;
+
+	if (a->kind != b->kind || a->nstr != b->nstr)
+		return 0;
+	for (i = 0; i < a->nstr; i++)
+		if (strcmp(a->str[i], b->str[i]) != 0)
+			return 0;
+	return 1;
+}
+
 static int
 prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 {
@@ -104,6 +122,7 @@ prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 	if (f == NULL)
 		return err_set(e, ERR_NOMEM, "out of memory");
 	m->func = f;
+	f->owner = (int)(m - c->mats);
 	f->prog = cal_prog_new(NULL, e);
 	if (f->prog == NULL)
 		return mat_error(m, e, e ? e->code : ERR_NOMEM);
@@ -169,16 +188,27 @@ prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 int
 rt_func_prepare(render_ctx *c, err_rec *e)
 {
-	int i, rc;
+	int i, j, rc, last = -1;
 
 	for (i = 0; i < c->nmats; i++) {
 		rt_mat *m = &c->mats[i];
 
 		if (!m->used || !is_func(m))
 			continue;
+		c->do_func = 1;
+		/* the latest program first: meshes repeat it back to back */
+		for (j = last; j >= 0; j--)
+			if (c->mats[j].func != NULL &&
+			    c->mats[j].func->owner == j &&
+			    same_program(c->mats[j].def, m->def))
+				break;
+		if (j >= 0) {
+			m->func = c->mats[j].func;
+			continue;
+		}
 		if ((rc = prepare_one(c, m, e)) != ERR_OK)
 			return rc;
-		c->do_func = 1;
+		last = i;
 	}
 	return ERR_OK;
 }
@@ -191,12 +221,13 @@ rt_func_free(render_ctx *c)
 	for (i = 0; i < c->nmats; i++) {
 		struct rt_func *f = c->mats[i].func;
 
-		if (f == NULL)
-			continue;
-		cal_prog_free(f->prog);
-		free(f);
-		c->mats[i].func = NULL;
+		if (f != NULL && f->owner == i) {
+			cal_prog_free(f->prog);
+			free(f);
+		}
 	}
+	for (i = 0; i < c->nmats; i++)
+		c->mats[i].func = NULL;
 }
 
 void *
@@ -216,12 +247,15 @@ rt_func_thread_new(const render_ctx *c)
 		free(ft);
 		return NULL;
 	}
-	for (i = 0; i < c->nmats; i++)
-		if (c->mats[i].func != NULL) {
-			ft->st[2 * i] = cal_state_new(c->mats[i].func->prog, NULL);
-			ft->st[2 * i + 1] = cal_state_new(c->mats[i].func->prog,
-				NULL);
-		}
+	for (i = 0; i < c->nmats; i++) {
+		const rt_mat *m = &c->mats[i];
+
+		if (m->func == NULL ||
+		    (m->kind == RT_TEXFUNC && m->func->owner != i))
+			continue;
+		ft->st[2 * i] = cal_state_new(m->func->prog, NULL);
+		ft->st[2 * i + 1] = cal_state_new(m->func->prog, NULL);
+	}
 	return ft;
 }
 
@@ -243,7 +277,9 @@ static cal_state *
 state_of(rt_thread *t, const rt_mat *m, int shadow)
 {
 	func_thread *ft = t->func_state;
-	int i = 2 * (int)(m - t->c->mats) + (shadow != 0);
+	int k = m->kind == RT_TEXFUNC && m->func != NULL ? m->func->owner :
+		(int)(m - t->c->mats);
+	int i = 2 * k + (shadow != 0);
 
 	if (ft == NULL || i < 0 || i >= ft->n)
 		return NULL;

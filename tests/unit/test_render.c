@@ -788,6 +788,42 @@ test_texfunc(void **state)
 	}
 }
 
+/* Textures that differ only in their reals share one program, yet each
+ * surface gets its own perturbation: two halves of the floor, each
+ * against the closed form with its own normal, traced in turn. */
+static void
+test_texfunc_shared(void **state)
+{
+	static const char text[] =
+		"void plastic pl 0 0 5 0.7 0.5 0.3 0 0\n"
+		"pl texfunc ta 4 A1 A2 0 . 0 2 0.2 -0.1\n"
+		"pl texfunc tb 4 A1 A2 0 . 0 2 -0.3 0.25\n"
+		"ta polygon left 0 0 12 -10 -10 0 0 -10 0 0 10 0 -10 10 0\n"
+		"tb polygon right 0 0 12 0 -10 0 10 -10 0 10 10 0 0 10 0\n"
+		"void light sun 0 0 3 5000 5000 5000\n"
+		"sun source s 0 0 4 0 -0.6 0.8 1\n";
+	static const double pert[2][2] = { { 0.2, -0.1 }, { -0.3, 0.25 } };
+	double half = 1.0 / 2 * NUM_DEGREE, omega = 2 * NUM_PI * (1 - cos(half));
+	vec3 l = v3(0, -0.6, 0.8), dir = v3(0, 0, -1);
+	fixture f;
+	int rep, side;
+
+	(void)state;
+	setup(&f, text, NULL);
+	for (rep = 0; rep < 2; rep++)
+		for (side = 0; side < 2; side++) {
+			vec3 p = v3(side ? 0.3 : -0.3, 0.4, 0);
+			vec3 n = v3(pert[side][0], pert[side][1], 1);
+			double rgb[3];
+
+			v3_normalize(&n);
+			trace_mean(&f, v3_sub(p, v3_scale(dir, 4)), dir, 1, rgb);
+			assert_close(rgb[0], 5000 * omega * v3_dot(l, n) * 0.7 /
+				NUM_PI, 1e-12, 1e-9);
+		}
+	teardown(&f);
+}
+
 /* What a texture may and may not be, with file and line. */
 static void
 test_texfunc_errors(void **state)
@@ -924,6 +960,7 @@ main(void)
 		cmocka_unit_test(test_plasfunc_metfunc),
 		cmocka_unit_test(test_brtdfunc),
 		cmocka_unit_test(test_texfunc),
+		cmocka_unit_test(test_texfunc_shared),
 		cmocka_unit_test(test_texfunc_errors),
 		cmocka_unit_test(test_setup_errors),
 		cmocka_unit_test(test_plan),
