@@ -218,16 +218,16 @@ rt_func_free(render_ctx *c)
 {
 	int i;
 
-	for (i = 0; i < c->nmats; i++) {
+	/* backwards: a program's sharers come after its owner */
+	for (i = c->nmats - 1; i >= 0; i--) {
 		struct rt_func *f = c->mats[i].func;
 
+		c->mats[i].func = NULL;
 		if (f != NULL && f->owner == i) {
 			cal_prog_free(f->prog);
 			free(f);
 		}
 	}
-	for (i = 0; i < c->nmats; i++)
-		c->mats[i].func = NULL;
 }
 
 void *
