@@ -10,6 +10,15 @@
 /* Leaves hold at most this many primitives. */
 #define BVH_LEAF 4
 #define BVH_STACK 128
+/* Splits are chosen by the surface area heuristic over this many bins of
+ * centroids; below BVH_SAH_DEPTH levels (the traversal stack's limit
+ * leaves room for twice as many) the median split keeps the tree shallow
+ * whatever the scene. */
+#define BVH_BINS 16
+#define BVH_SAH_DEPTH 48
+/* Fewer prims than this are split at the median (measured: the heuristic
+ * made a ten-prim scene slower). */
+#define BVH_SAH_MIN 16
 
 void
 rt_frame(vec3 n, vec3 *u, vec3 *v)
@@ -258,10 +267,103 @@ vmax3(vec3 a, vec3 b)
 	return v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z));
 }
 
+/* Surface area of a box, up to the factor 2. */
+static double
+half_area(vec3 lo, vec3 hi)
+{
+	vec3 d = v3_sub(hi, lo);
+
+	return d.x * d.y + d.y * d.z + d.z * d.x;
+}
+
+static double
+axis_of(vec3 v, int axis)
+{
+	return axis == 0 ? v.x : axis == 1 ? v.y : v.z;
+}
+
+/*
+ * The surface area heuristic over BVH_BINS bins of centroids along axis
+ * (centroid range [c0, c0 + ext), ext > 0): the number of prims that go
+ * left under the best split, or 0 when keeping a leaf is cheaper (and
+ * allowed) or no split separates anything.  The prims are reordered, left
+ * ones first, keeping their order within each side.
+ */
+static int
+sah_split(bvh_build *b, keyed *tmp, int first, int count, int axis,
+	double c0, double ext, double parent_area)
+{
+	int nb[BVH_BINS] = { 0 }, i, j, best = -1, nleft, k;
+	vec3 blo[BVH_BINS], bhi[BVH_BINS], llo, lhi, rlo, rhi;
+	double left_area[BVH_BINS], best_cost = HUGE_VAL;
+	int left_n[BVH_BINS];
+
+	for (i = 0; i < count; i++) {
+		const rt_prim *p = &b->prims[b->order[first + i]];
+		double c = centroid(p, axis);
+
+		k = (int)((c - c0) / ext * BVH_BINS);
+		k = k < 0 ? 0 : k >= BVH_BINS ? BVH_BINS - 1 : k;
+		tmp[i].key = k;
+		tmp[i].prim = b->order[first + i];
+		if (nb[k]++ == 0) {
+			blo[k] = p->lo;
+			bhi[k] = p->hi;
+		} else {
+			blo[k] = vmin3(blo[k], p->lo);
+			bhi[k] = vmax3(bhi[k], p->hi);
+		}
+	}
+	/* sweep from the left: areas and counts of bins 0 .. j-1 */
+	nleft = 0;
+	for (j = 1; j < BVH_BINS; j++) {
+		k = j - 1;
+		if (nb[k] > 0) {
+			llo = nleft == 0 ? blo[k] : vmin3(llo, blo[k]);
+			lhi = nleft == 0 ? bhi[k] : vmax3(lhi, bhi[k]);
+			nleft += nb[k];
+		}
+		left_n[j] = nleft;
+		left_area[j] = nleft > 0 ? half_area(llo, lhi) : 0;
+	}
+	/* and from the right, costing each split */
+	k = 0;                  /* prims right of the split */
+	for (j = BVH_BINS - 1; j >= 1; j--) {
+		if (nb[j] > 0) {
+			rlo = k == 0 ? blo[j] : vmin3(rlo, blo[j]);
+			rhi = k == 0 ? bhi[j] : vmax3(rhi, bhi[j]);
+			k += nb[j];
+		}
+		if (left_n[j] > 0 && k > 0) {
+			double cost = left_area[j] * left_n[j] +
+				half_area(rlo, rhi) * k;
+
+			if (cost < best_cost) {
+				best_cost = cost;
+				best = j;
+			}
+		}
+	}
+	/* a leaf costs count intersections; a split one box test more */
+	if (best < 0 || (count <= BVH_LEAF &&
+	    parent_area * count <= parent_area + best_cost))
+		return 0;
+	nleft = 0;
+	for (i = 0; i < count; i++)
+		if ((int)tmp[i].key < best)
+			b->order[first + nleft++] = tmp[i].prim;
+	k = nleft;
+	for (i = 0; i < count; i++)
+		if ((int)tmp[i].key >= best)
+			b->order[first + k++] = tmp[i].prim;
+	return nleft;
+}
+
 /* Fill node idx with prims order[first .. first+count); inner nodes get
  * their two children as consecutive nodes, left at ->first. */
 static void
-build_node(bvh_build *b, keyed *tmp, int idx, int first, int count)
+build_node(bvh_build *b, keyed *tmp, int idx, int first, int count,
+	int depth)
 {
 	rt_bvh_node *nd = &b->nodes[idx];
 	const rt_prim *p0 = &b->prims[b->order[first]];
@@ -280,28 +382,47 @@ build_node(bvh_build *b, keyed *tmp, int idx, int first, int count)
 	}
 	nd->lo = lo;
 	nd->hi = hi;
-	if (count <= BVH_LEAF) {
+	if (count <= 1) {
 		nd->first = first;
 		nd->count = count;
 		return;
 	}
-	/* median split along the widest spread of centroids */
 	ext = v3_sub(chi, clo);
 	axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : ext.y >= ext.z ? 1 : 2;
-	for (i = 0; i < count; i++) {
-		tmp[i].key = centroid(&b->prims[b->order[first + i]], axis);
-		tmp[i].prim = b->order[first + i];
+	half = 0;
+	if (count > BVH_SAH_MIN && depth < BVH_SAH_DEPTH &&
+	    axis_of(ext, axis) > 0) {
+		half = sah_split(b, tmp, first, count, axis,
+			axis_of(clo, axis), axis_of(ext, axis) * (1 + 1e-12),
+			half_area(lo, hi));
+		if (half == 0 && count <= BVH_LEAF) {
+			nd->first = first;      /* a leaf is cheaper */
+			nd->count = count;
+			return;
+		}
 	}
-	qsort(tmp, (size_t)count, sizeof *tmp, cmp_keyed);
-	for (i = 0; i < count; i++)
-		b->order[first + i] = tmp[i].prim;
-	half = count / 2;
+	if (half == 0) {
+		if (count <= BVH_LEAF) {
+			nd->first = first;
+			nd->count = count;
+			return;
+		}
+		/* median split along the widest spread of centroids */
+		for (i = 0; i < count; i++) {
+			tmp[i].key = centroid(&b->prims[b->order[first + i]], axis);
+			tmp[i].prim = b->order[first + i];
+		}
+		qsort(tmp, (size_t)count, sizeof *tmp, cmp_keyed);
+		for (i = 0; i < count; i++)
+			b->order[first + i] = tmp[i].prim;
+		half = count / 2;
+	}
 	left = b->nnodes;
 	b->nnodes += 2;
 	nd->first = left;
 	nd->count = 0;
-	build_node(b, tmp, left, first, half);
-	build_node(b, tmp, left + 1, first + half, count - half);
+	build_node(b, tmp, left, first, half, depth + 1);
+	build_node(b, tmp, left + 1, first + half, count - half, depth + 1);
 }
 
 int
@@ -328,7 +449,7 @@ rt_bvh_build(rt_bvh *bv, const rt_prim *prims, int n)
 	for (i = 0; i < n; i++)
 		b.order[i] = i;
 	b.nnodes = 1;
-	build_node(&b, tmp, 0, 0, n);
+	build_node(&b, tmp, 0, 0, n, 0);
 	free(tmp);
 	bv->nodes = b.nodes;
 	bv->nnodes = b.nnodes;

@@ -456,6 +456,106 @@ test_geometry(void **state)
 	teardown(&f);
 }
 
+static int
+bvh_depth(const rt_bvh *b, int node)
+{
+	const rt_bvh_node *nd = &b->nodes[node];
+	int l, r;
+
+	if (nd->count > 0)
+		return 1;
+	l = bvh_depth(b, nd->first);
+	r = bvh_depth(b, nd->first + 1);
+	return 1 + (l > r ? l : r);
+}
+
+/* Many primitives of very different sizes (where the surface area
+ * heuristic shapes the tree): the BVH's nearest and any hits are those
+ * of a loop over every primitive, and so are those of a row of nested
+ * spheres deep enough to reach the median-split fallback. */
+static void
+test_bvh_many(void **state)
+{
+	static const int nsph[2] = { 600, 300 };
+	unsigned long x = 7;
+	int scene_k;
+
+	(void)state;
+	for (scene_k = 0; scene_k < 2; scene_k++) {
+		size_t cap = 64 * 1024, len = 0;
+		char *text = malloc(cap);
+		fixture f;
+		int i, j;
+
+		assert_non_null(text);
+		len += (size_t)snprintf(text + len, cap - len,
+			"void plastic m 0 0 5 1 1 1 0 0\n"
+			"m polygon floor 0 0 12 -30 -30 -1 30 -30 -1 30 30 -1 -30 30 -1\n"
+			"m polygon wall 0 0 12 -30 12 -1 30 12 -1 30 12 20 -30 12 20\n");
+		for (i = 0; i < nsph[scene_k]; i++) {
+			double u[4], r;
+
+			for (j = 0; j < 4; j++) {
+				x = x * 6364136223846793005UL + 1442695040888963407UL;
+				u[j] = (double)(x >> 11) / 9007199254740992.0;
+			}
+			if (scene_k == 0) {     /* scattered, radii 1e-3 .. 3 */
+				r = 1e-3 * pow(3e3, u[3]);
+				len += (size_t)snprintf(text + len, cap - len,
+					"m sphere s%d 0 0 4 %.9g %.9g %.9g %.9g\n", i,
+					-10 + 20 * u[0], -10 + 20 * u[1], 10 * u[2], r);
+			} else {                /* a row halving toward x = 0 */
+				r = 3 * pow(0.5, i);
+				len += (size_t)snprintf(text + len, cap - len,
+					"m sphere s%d 0 0 4 %.9g 0 2 %.9g\n", i, r,
+					0.5 * r);
+			}
+			assert_true(len + 200 < cap);
+		}
+		setup(&f, text, NULL);
+		/* the row is peeled one sphere a level until the heuristic
+		 * gives way to the median (48 levels), and stays within the
+		 * traversal stack */
+		j = bvh_depth(&f.c->bvh, 0);
+		assert_true(j < 100);
+		if (scene_k == 1)
+			assert_true(j > 48);
+		for (i = 0; i < 3000; i++) {
+			double u[4], best = HUGE_VAL, tt;
+			vec3 o, d;
+			rt_hit h;
+			int bi = -1;
+
+			for (j = 0; j < 4; j++) {
+				x = x * 6364136223846793005UL + 1442695040888963407UL;
+				u[j] = (double)(x >> 11) / 9007199254740992.0;
+			}
+			o = v3(-12 + 24 * u[0], -15, 1 + 8 * u[1]);
+			d = v3(u[2] - 0.5, 1, 0.6 * (u[3] - 0.5));
+			v3_normalize(&d);
+			for (j = 0; j < f.c->nprims; j++)
+				if (rt_prim_intersect(&f.c->prims[j], f.c->pv, o, d, 0,
+					best, &tt)) {
+					best = tt;
+					bi = j;
+				}
+			assert_int_equal(rt_bvh_closest(&f.c->bvh, f.c->prims,
+				f.c->pv, o, d, 0, HUGE_VAL, -1, &h), bi >= 0);
+			if (bi >= 0) {
+				assert_close(h.t, best, 0, 1e-12);
+				/* a hit before best exists, none before half of it
+				 * unless the loop saw one there */
+				assert_true(rt_bvh_any(&f.c->bvh, f.c->prims, f.c->pv,
+					o, d, 0, best * (1 + 1e-9), -1, -1));
+				assert_false(rt_bvh_any(&f.c->bvh, f.c->prims, f.c->pv,
+					o, d, 0, best * (1 - 1e-9), -1, -1));
+			}
+		}
+		teardown(&f);
+		free(text);
+	}
+}
+
 /* The same picture, bit for bit, from 1 and 3 threads. */
 static void
 test_thread_independence(void **state)
@@ -956,6 +1056,7 @@ main(void)
 		cmocka_unit_test(test_view),
 		cmocka_unit_test(test_view_file),
 		cmocka_unit_test(test_geometry),
+		cmocka_unit_test(test_bvh_many),
 		cmocka_unit_test(test_thread_independence),
 		cmocka_unit_test(test_plasfunc_metfunc),
 		cmocka_unit_test(test_brtdfunc),
