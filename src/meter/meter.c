@@ -863,7 +863,7 @@ meter_inner_regions(const meter_geom *geom, double g, const brdf_inst *b,
 	}
 	/* a half-aperture integral is shown whole: each region and its
 	 * mirror image across the plane of incidence */
-	nreg = c->inner_half ? 2 * res.regions : res.regions;
+	nreg = rc != ERR_OK ? 0 : c->inner_half ? 2 * res.regions : res.regions;
 	if (rc == ERR_OK && (*out = malloc(nreg * sizeof **out)) == NULL)
 		rc = err_set(e, ERR_NOMEM, "out of memory");
 	if (rc != ERR_OK) {
@@ -885,8 +885,8 @@ meter_inner_regions(const meter_geom *geom, double g, const brdf_inst *b,
 			meter_region *mm = &(*out)[res.regions + i];
 
 			*mm = *m;
-			mm->lo[1] = -m->hi[1];
-			mm->hi[1] = -m->lo[1];
+			mm->lo[1] = 0.0 - m->hi[1];     /* never -0 */
+			mm->hi[1] = 0.0 - m->lo[1];
 		}
 	}
 	*n = nreg;

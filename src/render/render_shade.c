@@ -501,12 +501,13 @@ shade_func(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 	fd.sp = sp;
 	fd.n = sp->n;
 	/* plasfunc and metfunc see the surface turned toward the ray;
-	 * BRTDfunc keeps N and Rdot as defined, only NxP.. face the ray */
+	 * BRTDfunc keeps N and Rdot as defined, only NxP.. face the ray;
+	 * N and Rdot are never perturbed by textures, NxP and RdotP are */
 	fr.d = sp->d;
 	fr.p = sp->p;
 	fr.t = sp->t;
-	fr.n = brtd ? sp->ng : sp->n;
-	fr.rdot = brtd ? sp->rod : sp->pdot;
+	fr.n = brtd || sp->rod >= 0 ? sp->ng : v3_scale(sp->ng, -1);
+	fr.rdot = brtd ? sp->rod : fabs(sp->rod);
 	fr.np = sp->n;
 	fr.rdotp = sp->pdot;
 	if (brtd) {
@@ -643,8 +644,10 @@ apply_textures(rt_thread *t, const rt_prim *p, shade_pt *sp)
 			r.rdotp = -v3_dot(sp->d, pn);
 			r.col[0] = r.col[1] = r.col[2] = 1;
 			r.t = sp->t;
-			if (rt_func_tex(t, &c->mats[m], &r, &dp) != 0)
-				continue;       /* a compute error: no perturbation */
+			if (rt_func_tex(t, &c->mats[m], &r, &dp) != 0) {
+				t->st.func_errors++;    /* no perturbation */
+				continue;
+			}
 			pert = v3_add(pert, dp);
 			sum = v3_add(sp->ng, pert);
 			pn = v3_normalize(&sum) == 0 ? sum : sp->ng;

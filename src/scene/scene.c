@@ -647,11 +647,15 @@ read_prim(reader *r, const word *modw)
 		}
 		if (scene_kind_is_material(ki->kind) &&
 		    !scene_kind_is_texture(ki->kind) &&
-		    !scene_kind_is_texture(r->s->mat[p.modifier].kind)) {
+		    (!scene_kind_is_texture(r->s->mat[p.modifier].kind) ||
+		    scene_chain_material(r->s, p.modifier) >= 0)) {
+			int bad = scene_chain_material(r->s, p.modifier);
+
 			rc = err_set_at(r->e, ERR_INPUT, r->file, modw->line,
-				"%s '%s' is modified by %s '%s': only a texture "
+				"%s '%s' is modified by %s '%s': only textures "
 				"may modify a material", ki->name, q,
-				scene_kind_name(r->s->mat[p.modifier].kind), mq);
+				scene_kind_name(r->s->mat[bad].kind),
+				r->s->mat[bad].name);
 			goto fail;
 		}
 	}

@@ -29,13 +29,18 @@ usage(FILE *fp)
 	    "       revolve -h\n");
 }
 
+/* Primitive name.i of mat, or of its texture name.ti when tex. */
 static void
-print_prim(const char *mat, const char *type, const char *name, long i,
-	const double *a, int n)
+print_prim(const char *mat, int tex, const char *type, const char *name,
+	long i, const double *a, int n)
 {
 	int k;
 
-	printf("\n%s %s %s.%ld\n0\n0\n%d\n", mat, type, name, i, n);
+	if (tex)
+		printf("\n%s.t%ld %s %s.%ld\n0\n0\n%d\n", name, i, type, name, i,
+		    n);
+	else
+		printf("\n%s %s %s.%ld\n0\n0\n%d\n", mat, type, name, i, n);
 	for (k = 0; k < n; k++)
 		printf("%s%.12g%s", k % 3 == 0 ? "\t" : " ", a[k],
 		    k % 3 == 2 || k == n - 1 ? "\n" : "");
@@ -45,7 +50,9 @@ print_prim(const char *mat, const char *type, const char *name, long i,
  * primitive written for it: (dz, -dr) normalised (outward for a cone or
  * cylinder, inward for a cup or tube, +z for a ring toward the axis). */
 typedef struct seg_normal {
-	int ok;                 /* a segment was written */
+	int ok;                 /* a cone, cup, cylinder or tube was written
+				   (rings stay flat: creases for their
+				   neighbours) */
 	double m[2];            /* its own normal */
 	double n0[2], n1[2];    /* smoothed normals at its two ends */
 } seg_normal;
@@ -71,7 +78,8 @@ smooth_normals(const double *z, const double *r, long nseg, double eps,
 		double len = sqrt(dr * dr + dz * dz);
 		seg_normal *s = &sn[i];
 
-		s->ok = len > eps && !(r[i] <= eps && r[i - 1] <= eps);
+		/* the main loop's tests, on the same values */
+		s->ok = fabs(dz) > eps && !(r[i] <= eps && r[i - 1] <= eps);
 		if (!s->ok)
 			continue;
 		s->m[0] = dz / len;
@@ -115,7 +123,8 @@ smoothed(const seg_normal *s)
 		s->n1[0] != s->m[0] || s->n1[1] != s->m[1];
 }
 
-/* The texfunc of segment i, which its surface then takes as modifier. */
+/* The texfunc of segment i, name.ti, which its surface then takes as
+ * modifier. */
 static void
 print_smooth(const char *mat, const char *name, long i, const double *off,
 	double z0, double z1, const seg_normal *s)
@@ -137,7 +146,7 @@ main(int argc, char **argv)
 	tool_gen g;
 	err_rec e;
 	long nseg, i;
-	int rc, nopt = 0, smooth = 0, k;
+	int rc, nopt = 0, smooth = 0, k, tex;
 
 	err_clear(&e);
 	if (argc == 2 && strcmp(argv[1], "-h") == 0) {
@@ -205,8 +214,6 @@ main(int argc, char **argv)
 	tool_print_command(stdout, prog, argc, argv);
 	for (i = 1; i <= nseg; i++) {
 		double z0 = z[i - 1], z1 = z[i], r0 = r[i - 1], r1 = r[i], a[8];
-		const char *mod;
-		char tex[300];
 		int flat_z = fabs(z1 - z0) <= eps, flat_r = fabs(r1 - r0) <= eps;
 
 		if (r0 <= eps)
@@ -225,26 +232,24 @@ main(int argc, char **argv)
 			a[5] = r1 < r0 ? 1 : -1;
 			a[6] = fmin(r0, r1);
 			a[7] = fmax(r0, r1);
-			print_prim(argv[1], "ring", argv[2], i, a, 8);
+			print_prim(argv[1], 0, "ring", argv[2], i, a, 8);
 			continue;
 		}
 		a[3] = off[0];
 		a[4] = off[1];
 		a[5] = off[2] + z1;
-		mod = argv[1];
-		if (smooth && sn[i].ok && smoothed(&sn[i])) {
+		tex = smooth && sn[i].ok && smoothed(&sn[i]);
+		if (tex)
 			print_smooth(argv[1], argv[2], i, off, z0, z1, &sn[i]);
-			snprintf(tex, sizeof tex, "%s.t%ld", argv[2], i);
-			mod = tex;
-		}
 		if (flat_r) {
 			a[6] = r0;
-			print_prim(mod, z1 > z0 ? "cylinder" : "tube", argv[2], i,
-			    a, 7);
+			print_prim(argv[1], tex, z1 > z0 ? "cylinder" : "tube",
+			    argv[2], i, a, 7);
 		} else {
 			a[6] = r0;
 			a[7] = r1;
-			print_prim(mod, z1 > z0 ? "cone" : "cup", argv[2], i, a, 8);
+			print_prim(argv[1], tex, z1 > z0 ? "cone" : "cup", argv[2],
+			    i, a, 8);
 		}
 	}
 	free(sn);

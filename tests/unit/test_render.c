@@ -616,6 +616,9 @@ write_cal(void)
 		"nzface(lx, ly, lz, om) = NzP + 2 + 0*Rdot;\n"
 		"rdotf(lx, ly, lz, om) = Rdot + 2;\n"
 		"green(lx, ly, lz, om) = arg(11);\n"
+		"k01(lx, ly, lz, om) = 0.1;\n"
+		"nxsq(lx, ly, lz, om) = 0.1 + 2*Nx*Nx + 3*(Rdot - Nz*Nz*(-Dz));\n"
+		"nxpsq(lx, ly, lz, om) = 0.1 + 2*NxP*NxP;\n"
 		"ndotl(lx,ly,lz) = lx*NxP + ly*NyP + lz*NzP;\n"
 		"cos_asp(lx,ly,lz) = 2*ndotl(lx,ly,lz)*RdotP + (lx*Dx + ly*Dy + lz*Dz);\n"
 		"aspec(lx,ly,lz,om) = exp(-0.5*sq(Acos(cos_asp(lx,ly,lz))/A5))\n"
@@ -708,6 +711,20 @@ test_plasfunc_metfunc(void **state)
 	want = L * omega * cosl * (C[0] * (1 - s) / NUM_PI + s * fa);
 	assert_true(fa > 1);    /* near the mirror direction: a real highlight */
 	assert_close(rgb[0], want, 0, 1e-12);
+	/* under a texture, N and Rdot stay the surface's own (Nx = 0 and
+	 * Rdot = -Dz on the floor), only NxP and RdotP are bent */
+	{
+		double a[3], b[3], p[3];
+
+		func_pixel("void plasfunc pf 2 k01 t.cal 0 4 .6 .15 .1 .08\n"
+			"pf texfunc mat 4 0.5 0 0 . 0 0", dir, a, &st);
+		func_pixel("void plasfunc pf 2 nxsq t.cal 0 4 .6 .15 .1 .08\n"
+			"pf texfunc mat 4 0.5 0 0 . 0 0", dir, b, &st);
+		func_pixel("void plasfunc pf 2 nxpsq t.cal 0 4 .6 .15 .1 .08\n"
+			"pf texfunc mat 4 0.5 0 0 . 0 0", dir, p, &st);
+		assert_close(b[0], a[0], 0, 1e-14);
+		assert_true(p[0] > a[0] * 1.01);
+	}
 	/* seen from below the floor turns toward the ray: the sun is then
 	 * behind it and only the back side would be lit (nothing) */
 	remove_cal();
@@ -935,7 +952,7 @@ test_texfunc_errors(void **state)
 		const char *fragment;
 	} cases[] = {
 		{ "void plastic a 0 0 5 1 1 1 0 0\na plastic b 0 0 5 1 1 1 0 0\n",
-			0, 2, "only a texture may modify a material" },
+			0, 2, "only textures may modify a material" },
 		{ "void texfunc t 4 0 0 0 . 0 0\nt polygon p 0 0 9 0 0 0 1 0 0 0 1 0\n",
 			0, 2, "its modifiers end in void" },
 		{ "void texfunc t 3 0 0 0 0 0\n", 0, 1, "at least 4 string" },

@@ -8,7 +8,8 @@
  * two equal chords meet the mean of their normals is the radius; at the
  * poles the axis), and between them, where the normalised blend of the
  * ends' normals turns exactly as the chord's points do; a can (a cylinder
- * with a flat base and lid) keeps its creases: nothing of it is smoothed.
+ * with a flat base and lid) keeps its creases: nothing of it is smoothed,
+ * nor is a cone next to a ring (rings stay flat).
  *
  * revolve is the one built next to this program (../bin/revolve), or
  * $REVOLVE.  Run from the repository root (or with TOP set to it).
@@ -206,6 +207,13 @@ test_creases_kept(void **state)
 	}
 	scene_free(&s);
 	scene_free(&plain);
+	/* a cone meeting a ring 16 degrees off: rings stay flat, so they
+	 * are creases too and the cone keeps its own normal */
+	run_revolve("m v 'if(t - .5, .3, .6*t)' '2 - 2*t' 2 -s", &s);
+	assert_int_equal(s.nmat, 1);
+	assert_int_equal(s.nsurf, 2);
+	assert_int_equal(s.surf[1].kind, SCENE_RING);
+	scene_free(&s);
 }
 
 int

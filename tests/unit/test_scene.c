@@ -130,8 +130,11 @@ static const struct bad_case {
 	{ "void texfunc t 4 0 0 0 . 0 0\nt sphere s 0 0 4 0 0 0 1\n", 2,
 		"its modifiers end in void" },
 	{ "void plastic a 0 0 5 1 1 1 0 0\na metal b 0 0 5 1 1 1 0 0\n", 2,
-		"only a texture may modify a material" },
+		"only textures may modify a material" },
 	{ "void texfunc t 2 0 0 0 0\n", 1, "at least 4 string" },
+	{ "void mirror base 0 0 3 1 1 1\nbase texfunc t 4 0 0 0 . 0 0\n"
+	  "t plastic red 0 0 5 1 0 0 0 0\n", 3,
+	  "'red' is modified by mirror 'base'" },
 	{ "void plastic m 0 0 4 1 1 1 0\n", 1, "takes 5 real arguments, not 4" },
 	{ "void plastic m 0 0 6 1 1 1 0 0 0\n", 1, "takes 5 real" },
 	{ "void plastic m 1 x 0 5 1 1 1 0 0\n", 1, "takes 0 string" },
