@@ -284,13 +284,15 @@ map_cells(const axis_map *mx, const axis_map *my, cub_rect *cells,
 {
 	double ux[MAP_MAX_EDGES], uy[MAP_MAX_EDGES];
 	int nx = axis_map_edges(mx, ux), ny = axis_map_edges(my, uy);
+	long n;
 
 	dom->lo[0] = ux[0];
 	dom->hi[0] = ux[nx - 1];
 	dom->lo[1] = uy[0];
 	dom->hi[1] = uy[ny - 1];
-	return (size_t)cub_grid(ux, (size_t)nx, uy, (size_t)ny, cells,
+	n = cub_grid(ux, (size_t)nx, uy, (size_t)ny, cells,
 		MAP_MAX_EDGES * MAP_MAX_EDGES);
+	return n > 0 ? (size_t)n : 0;   /* 0: cub_integrate refuses it */
 }
 
 static int
