@@ -643,20 +643,18 @@ test_hdr_read_stream_memory(void **state)
 }
 
 static void
-test_hdr_write_stream_full_disk(void **state)
+test_hdr_write_stream_error(void **state)
 {
-	FILE *fp = fopen("/dev/full", "wb");
+	FILE *fp = test_unwritable_stream();
 	img_image im;
 	err_rec e;
 
 	(void)state;
-	if (fp == NULL)
-		skip();
 	assert_int_equal(img_alloc(&im, 4, 4, NULL), ERR_OK);
 	err_clear(&e);
-	assert_int_equal(img_hdr_write_stream(fp, "/dev/full", &im, NULL, &e),
+	assert_int_equal(img_hdr_write_stream(fp, "full.hdr", &im, NULL, &e),
 		ERR_SYSTEM);
-	assert_non_null(strstr(e.msg, "/dev/full"));
+	assert_non_null(strstr(e.msg, "full.hdr"));
 	fclose(fp);
 	img_free(&im);
 }
@@ -1372,7 +1370,7 @@ main(void)
 		cmocka_unit_test(test_hdr_read_handmade_flat),
 		cmocka_unit_test(test_hdr_read_handmade_rle),
 		cmocka_unit_test(test_hdr_read_stream_memory),
-		cmocka_unit_test(test_hdr_write_stream_full_disk),
+		cmocka_unit_test(test_hdr_write_stream_error),
 		cmocka_unit_test(test_hdr_malformed_table),
 		cmocka_unit_test(test_hdr_garbage),
 		cmocka_unit_test(test_write_bad_header_lines),

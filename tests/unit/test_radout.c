@@ -191,12 +191,10 @@ test_bad_arguments(void **state)
 static void
 test_write_error(void **state)
 {
-	FILE *fp = fopen("/dev/full", "w");
+	FILE *fp = test_unwritable_stream();
 	err_rec e;
 
 	(void)state;
-	if (fp == NULL)
-		skip();
 	setvbuf(fp, NULL, _IONBF, 0);
 	err_clear(&e);
 	assert_int_equal(radw_plastic(fp, "x", 0, grey, 0.05, 0.1, &e),

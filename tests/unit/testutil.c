@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 void
 test_assert_close(double a, double b, double abs_tol, double rel_tol,
@@ -37,4 +38,19 @@ dir_polar(double theta_deg, double phi_deg)
 	double t = theta_deg * NUM_DEGREE, p = phi_deg * NUM_DEGREE;
 
 	return v3(sin(t) * cos(p), sin(t) * sin(p), cos(t));
+}
+
+FILE *
+test_unwritable_stream(void)
+{
+	char path[] = "/tmp/gonio_testXXXXXX";
+	int fd = mkstemp(path);
+	FILE *fp;
+
+	assert_true(fd >= 0);
+	close(fd);
+	fp = fopen(path, "r");
+	unlink(path);
+	assert_non_null(fp);
+	return fp;
 }

@@ -3,8 +3,9 @@
  *
  * Debian's cmocka 1.1.5 has no double comparison, so assert_close checks
  * |a - b| <= abs + rel * max(|a|, |b|) and prints both values on failure.
- * Also: files of the source tree (test_path) and directions from polar
- * angles (dir_polar).
+ * Also: files of the source tree (test_path), directions from polar
+ * angles (dir_polar) and a stream every write to which fails
+ * (test_unwritable_stream).
  */
 #ifndef GONIO_TESTUTIL_H
 #define GONIO_TESTUTIL_H
@@ -13,6 +14,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <cmocka.h>
 
 #include "base/num.h"
@@ -34,5 +36,10 @@ const char *test_path(const char *rel);
 /* The unit vector at polar angle theta and azimuth phi (degrees) in the
  * local frame, normal +z. */
 vec3 dir_polar(double theta_deg, double phi_deg);
+
+/* A stream on which every write fails (a temporary file opened for
+ * reading, already removed): write errors without a full disk.  Fails
+ * the test when it cannot be made; fclose it. */
+FILE *test_unwritable_stream(void);
 
 #endif
