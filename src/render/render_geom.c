@@ -11,7 +11,7 @@
 #define BVH_LEAF 4
 #define BVH_STACK 128
 /* Splits are chosen by the surface area heuristic over this many bins of
- * centroids; below BVH_SAH_DEPTH levels (the traversal stack's limit
+ * centroids; deeper than BVH_SAH_DEPTH levels (the traversal stack's limit
  * leaves room for twice as many) the median split keeps the tree shallow
  * whatever the scene. */
 #define BVH_BINS 16
@@ -285,13 +285,13 @@ axis_of(vec3 v, int axis)
 /*
  * The surface area heuristic over BVH_BINS bins of centroids along axis
  * (centroid range [c0, c0 + ext), ext > 0): the number of prims that go
- * left under the best split, or 0 when keeping a leaf is cheaper (and
- * allowed) or no split separates anything.  The prims are reordered, left
- * ones first, keeping their order within each side.
+ * left under the best split, or 0 when no split separates anything.  The
+ * prims are reordered, left ones first, keeping their order within each
+ * side.
  */
 static int
 sah_split(bvh_build *b, keyed *tmp, int first, int count, int axis,
-	double c0, double ext, double parent_area)
+	double c0, double ext)
 {
 	int nb[BVH_BINS] = { 0 }, i, j, best = -1, nleft, k;
 	vec3 blo[BVH_BINS], bhi[BVH_BINS], llo, lhi, rlo, rhi;
@@ -344,9 +344,7 @@ sah_split(bvh_build *b, keyed *tmp, int first, int count, int axis,
 			}
 		}
 	}
-	/* a leaf costs count intersections; a split one box test more */
-	if (best < 0 || (count <= BVH_LEAF &&
-	    parent_area * count <= parent_area + best_cost))
+	if (best < 0)
 		return 0;
 	nleft = 0;
 	for (i = 0; i < count; i++)
@@ -382,7 +380,7 @@ build_node(bvh_build *b, keyed *tmp, int idx, int first, int count,
 	}
 	nd->lo = lo;
 	nd->hi = hi;
-	if (count <= 1) {
+	if (count <= BVH_LEAF) {
 		nd->first = first;
 		nd->count = count;
 		return;
@@ -391,22 +389,10 @@ build_node(bvh_build *b, keyed *tmp, int idx, int first, int count,
 	axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : ext.y >= ext.z ? 1 : 2;
 	half = 0;
 	if (count > BVH_SAH_MIN && depth < BVH_SAH_DEPTH &&
-	    axis_of(ext, axis) > 0) {
+	    axis_of(ext, axis) > 0)
 		half = sah_split(b, tmp, first, count, axis,
-			axis_of(clo, axis), axis_of(ext, axis) * (1 + 1e-12),
-			half_area(lo, hi));
-		if (half == 0 && count <= BVH_LEAF) {
-			nd->first = first;      /* a leaf is cheaper */
-			nd->count = count;
-			return;
-		}
-	}
+			axis_of(clo, axis), axis_of(ext, axis) * (1 + 1e-12));
 	if (half == 0) {
-		if (count <= BVH_LEAF) {
-			nd->first = first;
-			nd->count = count;
-			return;
-		}
 		/* median split along the widest spread of centroids */
 		for (i = 0; i < count; i++) {
 			tmp[i].key = centroid(&b->prims[b->order[first + i]], axis);
