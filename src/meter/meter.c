@@ -19,9 +19,9 @@
  * degrees), so is the outer integrand: its map is odd about the plane,
  * each inner integral serves its mirrored point too, and on the plane
  * itself the inner integral covers half the aperture.  Horizons lie on
- * cell boundaries.  The standard's flux is
- * integrated over the exact preimage of the receptor under the mirror
- * map, never as an indicator function.
+ * cell boundaries.  The standard's flux is integrated over the exact
+ * preimage of the receptor under the mirror map, never as an indicator
+ * function.
  */
 #include "meter.h"
 
@@ -195,18 +195,27 @@ memo_hash(double ux, double uy, size_t cap)
 	return (size_t)(a ^ (a >> 31)) & (cap - 1);
 }
 
-static const memo_entry *
-memo_find(const outer_memo *m, double ux, double uy)
+/* The slot holding (ux, uy), or the free one where it would go (cap > 0). */
+static memo_entry *
+memo_slot(memo_entry *slot, size_t cap, double ux, double uy)
 {
 	size_t i;
 
+	for (i = memo_hash(ux, uy, cap); slot[i].used; i = (i + 1) & (cap - 1))
+		if (slot[i].ux == ux && slot[i].uy == uy)
+			break;
+	return &slot[i];
+}
+
+static const memo_entry *
+memo_find(const outer_memo *m, double ux, double uy)
+{
+	const memo_entry *s;
+
 	if (m->cap == 0)
 		return NULL;
-	for (i = memo_hash(ux, uy, m->cap); m->slot[i].used;
-	    i = (i + 1) & (m->cap - 1))
-		if (m->slot[i].ux == ux && m->slot[i].uy == uy)
-			return &m->slot[i];
-	return NULL;
+	s = memo_slot(m->slot, m->cap, ux, uy);
+	return s->used ? s : NULL;
 }
 
 /* Remember a result; silently forgets when memory runs out (the memo
@@ -214,7 +223,7 @@ memo_find(const outer_memo *m, double ux, double uy)
 static void
 memo_put(outer_memo *m, double ux, double uy, double val, double err)
 {
-	size_t i;
+	memo_entry *s;
 
 	if (2 * (m->n + 1) > m->cap) {
 		size_t cap = m->cap ? 2 * m->cap : 256, k;
@@ -222,22 +231,17 @@ memo_put(outer_memo *m, double ux, double uy, double val, double err)
 
 		if (slot == NULL)
 			return;
-		m->slot = slot;
 		for (k = 0; k < m->cap; k++)
-			if (old[k].used) {
-				for (i = memo_hash(old[k].ux, old[k].uy, cap);
-				    slot[i].used; i = (i + 1) & (cap - 1))
-					;
-				slot[i] = old[k];
-			}
+			if (old[k].used)
+				*memo_slot(slot, cap, old[k].ux, old[k].uy) = old[k];
 		free(old);
+		m->slot = slot;
 		m->cap = cap;
 	}
-	for (i = memo_hash(ux, uy, m->cap); m->slot[i].used;
-	    i = (i + 1) & (m->cap - 1))
-		;
-	m->slot[i] = (memo_entry){ ux, uy, val, err, 1 };
-	m->n++;
+	s = memo_slot(m->slot, m->cap, ux, uy);
+	if (!s->used)
+		m->n++;
+	*s = (memo_entry){ ux, uy, val, err, 1 };
 }
 
 typedef struct flux_ctx {
@@ -319,12 +323,6 @@ inner_integrand(const double *x, void *vctx, unsigned fdim, double *fval,
 	return 0;
 }
 
-/*
- * Receptor maps for the current source point: both axes mapped about the
- * mirror point (which may lie outside the receptor), with cells split at
- * it, at the ends of the lobe's core and at the horizon; y from 0 only
- * when the inner integral is symmetric about the plane of incidence.
- */
 /* The lobe's deviations about the mirror point in the receptor plane,
  * across x and y, for a source point of cosine cos_s: a half-vector lobe
  * is narrower out of the plane. */
@@ -335,6 +333,12 @@ inner_widths(const flux_ctx *c, double cos_s, double w[2])
 	w[1] = c->mirror_lobe ? w[0] : w[0] * fmax(cos_s, 1e-3);
 }
 
+/*
+ * Receptor maps for the current source point: both axes mapped about the
+ * mirror point (which may lie outside the receptor), with cells split at
+ * it, at the ends of the lobe's core and at the horizon; y from 0 only
+ * when the inner integral is symmetric about the plane of incidence.
+ */
 static size_t
 inner_cells(flux_ctx *c, double cos_s, cub_rect *dom)
 {
