@@ -23,9 +23,9 @@ typedef struct shade_pt {
 
 /*
  * The mirror direction about the shading normal (pdot its cosine with
- * the ray, perhaps floored); when a texture has bent
- * that normal so far that the ray would go into the surface, about the
- * surface's own normal instead (as Radiance does).
+ * the ray, perhaps floored); when a texture has bent that normal so far
+ * that the ray would go into the surface, about the surface's own normal
+ * instead (as Radiance does).
  */
 static vec3
 mirror_dir(const shade_pt *sp, double pdot)

@@ -412,32 +412,6 @@ print_smooth_tri(const char *mat, const char *name, long id, const grid *g,
 		printf("\t%.12g %.12g %.12g\n", v[k].x, v[k].y, v[k].z);
 }
 
-/* Split off -s from the options argv[first..]; the rest, in order, go to
- * opts (room for argc entries), with *nopts their number. */
-static int
-take_smooth_flag(int argc, char **argv, int first, char **opts, int *nopts)
-{
-	int k, smooth = 0, n = 0, c;
-
-	for (k = first; k < argc; k++) {
-		int nval = 0;
-
-		if (strcmp(argv[k], "-s") == 0) {
-			smooth = 1;
-			continue;
-		}
-		if (strcmp(argv[k], "-e") == 0 || strcmp(argv[k], "-f") == 0)
-			nval = 1;
-		else if (strcmp(argv[k], "-t") == 0)
-			nval = 3;
-		opts[n++] = argv[k];
-		for (c = 0; c < nval && k + 1 < argc; c++)
-			opts[n++] = argv[++k];
-	}
-	*nopts = n;
-	return smooth;
-}
-
 int
 main(int argc, char **argv)
 {
@@ -446,13 +420,12 @@ main(int argc, char **argv)
 	const char *params[2] = { "s", "t" };
 	double off[3] = { 0, 0, 0 }, scale = 0;
 	vec3 *pt = NULL;
-	char **opts = NULL;
 	normals nm = { NULL, NULL };
 	tool_gen g;
 	grid gr;
 	err_rec e;
 	long m, n, i, j, id = 1;
-	int rc, smooth, nopts;
+	int rc, smooth = 0;
 
 	err_clear(&e);
 	memset(&g, 0, sizeof g);
@@ -467,16 +440,10 @@ main(int argc, char **argv)
 	if (parse_long(argv[6], "m", 1, MAX_GRID, &m, &e) != ERR_OK ||
 	    parse_long(argv[7], "n", 1, MAX_GRID, &n, &e) != ERR_OK)
 		return tool_fail(prog, &e);
-	opts = malloc((size_t)argc * sizeof *opts);
-	if (opts == NULL) {
-		rc = err_set(&e, ERR_NOMEM, "out of memory");
-		goto fail;
-	}
-	memcpy(opts, argv, 8 * sizeof *opts);
-	smooth = take_smooth_flag(argc, argv, 8, opts + 8, &nopts);
 	if ((rc = tool_gen_init(&g, params, 2, &e)) != ERR_OK)
 		goto fail;
-	if ((rc = tool_gen_options(&g, 8 + nopts, opts, 8, off, &e)) != ERR_OK)
+	if ((rc = tool_gen_options(&g, argc, argv, 8, off, &smooth, &e)) !=
+	    ERR_OK)
 		goto fail;
 	if ((rc = tool_gen_finish(&g, (const char *const *)argv + 3, names, 3,
 	    &e)) != ERR_OK)
@@ -531,7 +498,6 @@ fail:
 	free(nm.n);
 	free(nm.have);
 	free(pt);
-	free(opts);
 	tool_gen_free(&g);
 	return rc == ERR_OK ? tool_close_stdout(prog) : tool_fail(prog, &e);
 }

@@ -142,11 +142,10 @@ main(int argc, char **argv)
 	const char *params[1] = { "t" };
 	double off[3] = { 0, 0, 0 }, *z = NULL, *r = NULL, scale = 0, eps;
 	seg_normal *sn = NULL;
-	char **opts = NULL;
 	tool_gen g;
 	err_rec e;
 	long nseg, i;
-	int rc, nopt = 0, smooth = 0, k, tex;
+	int rc, smooth = 0, tex;
 
 	err_clear(&e);
 	if (argc == 2 && strcmp(argv[1], "-h") == 0) {
@@ -161,19 +160,8 @@ main(int argc, char **argv)
 		return tool_fail(prog, &e);
 	if ((rc = tool_gen_init(&g, params, 1, &e)) != ERR_OK)
 		goto fail;
-	/* -s is ours; the rest are the generators' common options */
-	if ((opts = malloc((size_t)argc * sizeof *opts)) == NULL) {
-		rc = err_set(&e, ERR_NOMEM, "out of memory");
-		goto fail;
-	}
-	for (k = 0; k < argc; k++)
-		if (k < 6 || strcmp(argv[k], "-s") != 0 ||
-		    (k > 0 && (strcmp(argv[k - 1], "-e") == 0 ||
-		    strcmp(argv[k - 1], "-f") == 0)))
-			opts[nopt++] = argv[k];
-		else
-			smooth = 1;
-	if ((rc = tool_gen_options(&g, nopt, opts, 6, off, &e)) != ERR_OK)
+	if ((rc = tool_gen_options(&g, argc, argv, 6, off, &smooth, &e)) !=
+	    ERR_OK)
 		goto fail;
 	if ((rc = tool_gen_finish(&g, (const char *const *)argv + 3, names, 2,
 	    &e)) != ERR_OK)
@@ -253,14 +241,12 @@ main(int argc, char **argv)
 		}
 	}
 	free(sn);
-	free(opts);
 	free(z);
 	free(r);
 	tool_gen_free(&g);
 	return tool_close_stdout(prog);
 fail:
 	free(sn);
-	free(opts);
 	free(z);
 	free(r);
 	tool_gen_free(&g);

@@ -71,9 +71,10 @@ typedef struct tool_gen {
 int tool_gen_init(tool_gen *g, const char *const *params, int nparam,
 	err_rec *e);
 /* The options argv[first..]: -e expr and -f file (loaded), -t dx dy dz
- * (into off); ERR_INPUT for any other. */
+ * (into off), -s (sets *smooth; refused when smooth is NULL); ERR_INPUT
+ * for any other. */
 int tool_gen_options(tool_gen *g, int argc, char **argv, int first,
-	double off[3], err_rec *e);
+	double off[3], int *smooth, err_rec *e);
 /* Add the expressions (named for messages), link, make the state. */
 int tool_gen_finish(tool_gen *g, const char *const *exprs,
 	const char *const *names, int nexpr, err_rec *e);

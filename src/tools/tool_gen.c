@@ -58,7 +58,7 @@ gen_option(tool_gen *g, int argc, char **argv, int *i, err_rec *e)
 
 int
 tool_gen_options(tool_gen *g, int argc, char **argv, int first,
-	double off[3], err_rec *e)
+	double off[3], int *smooth, err_rec *e)
 {
 	int k, c, rc;
 
@@ -68,6 +68,10 @@ tool_gen_options(tool_gen *g, int argc, char **argv, int first,
 			return rc;
 		if (rc > 0)
 			continue;
+		if (smooth != NULL && strcmp(argv[k], "-s") == 0) {
+			*smooth = 1;
+			continue;
+		}
 		if (strcmp(argv[k], "-t") != 0)
 			return err_set(e, ERR_INPUT, "unknown option '%s'", argv[k]);
 		for (c = 0; c < 3; c++) {
