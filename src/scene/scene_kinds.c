@@ -1,0 +1,187 @@
+/*
+ * scene_kinds.c -- the table of primitive types the reader knows: their
+ * names, argument counts, and the sanity checks of their arguments.
+ */
+#include "scene_int.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "base/num.h"
+
+static const scene_kind_info kinds[] = {
+	{ "plastic",  SCENE_PLASTIC,  0, 0, 5, 5 },
+	{ "metal",    SCENE_METAL,    0, 0, 5, 5 },
+	{ "mirror",   SCENE_MIRROR,   0, 0, 3, 3 },
+	{ "light",    SCENE_LIGHT,    0, 0, 3, 3 },
+	{ "glow",     SCENE_GLOW,     0, 0, 4, 4 },
+	{ "plasfunc", SCENE_PLASFUNC, 2, -1, 4, -1 },
+	{ "metfunc",  SCENE_METFUNC,  2, -1, 4, -1 },
+	{ "BRTDfunc", SCENE_BRTDFUNC, 10, -1, 9, -1 },
+	{ "texfunc",  SCENE_TEXFUNC,  4, -1, 0, -1 },
+	{ "sphere",   SCENE_SPHERE,   0, 0, 4, 4 },
+	{ "bubble",   SCENE_BUBBLE,   0, 0, 4, 4 },
+	{ "polygon",  SCENE_POLYGON,  0, 0, 9, -1 },
+	{ "cone",     SCENE_CONE,     0, 0, 8, 8 },
+	{ "cup",      SCENE_CUP,      0, 0, 8, 8 },
+	{ "cylinder", SCENE_CYLINDER, 0, 0, 7, 7 },
+	{ "tube",     SCENE_TUBE,     0, 0, 7, 7 },
+	{ "ring",     SCENE_RING,     0, 0, 8, 8 },
+	{ "source",   SCENE_SOURCE,   0, 0, 4, 4 },
+};
+
+/* Radiance types this reader knows of but does not render. */
+static const char *const unsupported[] = {
+	"trans", "glass", "dielectric", "interface", "plastic2", "metal2",
+	"trans2", "spotlight", "illum", "mist", "antimatter", "prism1",
+	"prism2", "plasdata", "metdata", "transfunc", "transdata", "BSDF",
+	"aBSDF", "ashik2", "WGMDfunc", "texdata", "colorfunc",
+	"brightfunc", "colordata", "brightdata", "colorpict", "colortext",
+	"brighttext", "mixfunc", "mixdata", "mixpict", "mixtext", "instance",
+	"mesh", "alias",
+};
+
+const char *
+scene_kind_name(scene_kind k)
+{
+	size_t i;
+
+	for (i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+		if (kinds[i].kind == k)
+			return kinds[i].name;
+	return "?";
+}
+
+int
+scene_kind_is_material(scene_kind k)
+{
+	return k < SCENE_FIRST_SURFACE;
+}
+
+int
+scene_kind_is_texture(scene_kind k)
+{
+	return k == SCENE_TEXFUNC;
+}
+
+int
+scene_chain_material(const scene *s, int m)
+{
+	/* chains only point back to earlier entries, so this ends */
+	while (m >= 0 && scene_kind_is_texture(s->mat[m].kind))
+		m = s->mat[m].modifier;
+	return m;
+}
+
+const scene_kind_info *
+scene_kind_find(const scene_word *w)
+{
+	size_t i;
+
+	for (i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+		if (scene_word_is(w, kinds[i].name))
+			return &kinds[i];
+	return NULL;
+}
+
+int
+scene_kind_unsupported(const scene_word *w)
+{
+	size_t i;
+
+	for (i = 0; i < sizeof unsupported / sizeof unsupported[0]; i++)
+		if (scene_word_is(w, unsupported[i]))
+			return 1;
+	return 0;
+}
+
+static double
+dist3(const double *a, const double *b)
+{
+	return sqrt(num_sq(a[0] - b[0]) + num_sq(a[1] - b[1]) +
+		num_sq(a[2] - b[2]));
+}
+
+static double
+len3(const double *a)
+{
+	return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+}
+
+/* Geometry and argument sanity beyond the counts. */
+int
+scene_check_prim(scene_reader *r, const scene_prim *p, long line)
+{
+	const double *a = p->real;
+	const char *t = scene_kind_name(p->kind), *n = p->name;
+
+	switch (p->kind) {
+	case SCENE_SPHERE:
+	case SCENE_BUBBLE:
+		if (!(a[3] > 0))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"%s '%s': radius must be positive", t, n);
+		break;
+	case SCENE_POLYGON: {
+		double nx = 0, ny = 0, nz = 0, size = 0;
+		int i, nv = p->nreal / 3;
+
+		if (p->nreal % 3 != 0)
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"polygon '%s': %d real arguments are not whole "
+				"vertices (3 per vertex)", n, p->nreal);
+		for (i = 0; i < nv; i++) {
+			const double *u = a + 3 * i, *v = a + 3 * ((i + 1) % nv);
+
+			nx += (u[1] - v[1]) * (u[2] + v[2]);
+			ny += (u[2] - v[2]) * (u[0] + v[0]);
+			nz += (u[0] - v[0]) * (u[1] + v[1]);
+			size = fmax(size, dist3(u, a));
+		}
+		if (!(sqrt(nx * nx + ny * ny + nz * nz) > 1e-12 * size * size) ||
+		    !isfinite(nx + ny + nz))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"polygon '%s' has no area", n);
+		break;
+	}
+	case SCENE_CONE:
+	case SCENE_CUP:
+		if (!(dist3(a, a + 3) > 0))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"%s '%s': end points coincide", t, n);
+		if (a[6] < 0 || a[7] < 0 || (a[6] == 0 && a[7] == 0))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"%s '%s': radii must be >= 0 and not both 0", t, n);
+		break;
+	case SCENE_CYLINDER:
+	case SCENE_TUBE:
+		if (!(dist3(a, a + 3) > 0))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"%s '%s': end points coincide", t, n);
+		if (!(a[6] > 0))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"%s '%s': radius must be positive", t, n);
+		break;
+	case SCENE_RING:
+		if (!(len3(a + 3) > 0))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"ring '%s': normal is zero", n);
+		if (a[6] < 0 || a[7] < 0 || a[6] == a[7])
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"ring '%s': radii must be >= 0 and differ", n);
+		break;
+	case SCENE_SOURCE:
+		if (!(len3(a) > 0))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"source '%s': direction is zero", n);
+		if (!(a[3] > 0 && a[3] <= 360))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"source '%s': angle must be in (0, 360] degrees", n);
+		break;
+	case SCENE_MIRROR:
+		break;
+	default:
+		break;
+	}
+	return ERR_OK;
+}
