@@ -86,6 +86,14 @@ int cub_integrate(cub_integrand f, void *ctx, const cub_rect *domain,
 	const cub_opts *opt, cub_work *w, cub_result *res, err_rec *e);
 
 /*
+ * Region i (< res.regions) of the partition the last cub_integrate with
+ * workspace w ended with: its rectangle and its first fdim values and
+ * error estimates (val, err may be NULL).
+ */
+void cub_work_region(const cub_work *w, size_t i, cub_rect *r, double *val,
+	double *err);
+
+/*
  * Build the tensor grid of rectangles from sorted breakpoints
  * x[0..nx-1], y[0..ny-1] (nx, ny >= 2; equal neighbours are dropped).
  * Writes at most cap rectangles, x fastest; returns the number written,

@@ -59,12 +59,4 @@ typedef struct cub_est {
 int cub_rule_apply(cub_integrand f, void *ctx, unsigned fdim,
 	const cub_rect *r, cub_est *out);
 
-/*
- * Region i (< res.regions) of the partition the last cub_integrate with
- * workspace w ended with: its rectangle and its first fdim values and
- * error estimates (val, err may be NULL).
- */
-void cub_work_region(const cub_work *w, size_t i, cub_rect *r, double *val,
-	double *err);
-
 #endif

@@ -16,6 +16,8 @@
 #ifndef GONIO_METER_H
 #define GONIO_METER_H
 
+#include <stddef.h>
+
 #include "base/err.h"
 #include "cubature/cub.h"
 #include "models/brdf.h"
@@ -49,6 +51,14 @@ typedef struct meter_instrument {
 int meter_instrument_count(void);
 const meter_instrument *meter_instrument_at(int i);
 const meter_instrument *meter_instrument_find(const char *id);
+
+/*
+ * The "custom" instrument, for geometries of one's own: the D523 60 deg
+ * geometry, a gloss reading or, when offset != 0, a haze reading with
+ * side receptors at +-|offset| degrees.  Reshape its geom as needed and
+ * check it with meter_geom_check.
+ */
+meter_instrument meter_instrument_custom(double offset);
 
 /* Check a geometry (angles, apertures inside the hemisphere). */
 int meter_geom_check(const meter_geom *g, double offset, err_rec *e);
@@ -103,5 +113,54 @@ int meter_flux(const meter_geom *geom, double g, const brdf_inst *b,
 int meter_mirror_flux(const meter_geom *geom, double g, double n,
 	const meter_opts *o, meter_work *w, double *flux, double *err,
 	long *evals, err_rec *e);
+
+/* ---- diagnostics: where the integrator worked (meter_diag.c) ------- */
+
+/* One region of an integral's final partition. */
+typedef struct meter_region {
+	double lo[2], hi[2];    /* tangent-plane rectangle (x par, y perp) */
+	double val, err;        /* its share of the integral and its error */
+} meter_region;
+
+/*
+ * The sample flux into the receptor at offset g with a reading's
+ * tolerances (o->rel_tol, and o->abs_tol GU of the standard's flux), and
+ * the regions the adaptive cubature ended with over the aperture it
+ * integrated outside (*outer_is_source: the source, else the receptor),
+ * in that aperture's tangent-plane coordinates.  *out is allocated (free
+ * it); their values add up to the lobe's share of *flux (the diffuse
+ * part is integrated apart, without regions).  For pictures and tests.
+ */
+int meter_flux_regions(const meter_geom *geom, double g, const brdf_inst *b,
+	const meter_opts *o, meter_work *w, meter_region **out, size_t *n,
+	int *outer_is_source, double *flux, err_rec *e);
+
+/* What meter_inner_regions reports besides the regions. */
+typedef struct meter_inner {
+	int inner_is_receptor;  /* else the source: the meter swapped them */
+	double point[2];        /* the outer point, outer tangent plane */
+	double mirror[2];       /* its mirror image in the inner tangent plane
+	                         * (NaN when behind it) */
+	double width[2];        /* the lobe's deviations there, x and y, that
+	                         * scale the inner maps */
+	double val, err;        /* the inner integral and its error estimate */
+	long evals;
+	int status;             /* enum cub_status */
+} meter_inner;
+
+/*
+ * One inner integral of the flux into the receptor at offset g, as the
+ * reading runs it (its tolerances, maps and cells): for the outer
+ * aperture's tangent-plane point (NULL: its centre), the lobe's cosine-
+ * weighted BRDF integrated over the inner aperture -- the share of light
+ * from that direction the lobe reflects into it (without the diffuse
+ * part).  *out gets the final partition in the inner aperture's
+ * tangent-plane coordinates with each region's share of info->val
+ * (allocated: free it).  The outer point must lie in the outer aperture
+ * and above the horizon.  For pictures and tests.
+ */
+int meter_inner_regions(const meter_geom *geom, double g, const brdf_inst *b,
+	const meter_opts *o, const double *point, meter_work *w,
+	meter_region **out, size_t *n, meter_inner *info, err_rec *e);
 
 #endif

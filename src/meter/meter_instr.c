@@ -57,6 +57,20 @@ meter_instrument_find(const char *id)
 	return NULL;
 }
 
+meter_instrument
+meter_instrument_custom(double offset)
+{
+	meter_instrument m = *meter_instrument_find("d523-60");
+
+	m.id = "custom";
+	m.standard = "custom geometry";
+	m.title = "custom reading";
+	m.column = "C";
+	m.kind = offset != 0.0 ? METER_HAZE : METER_GLOSS;
+	m.offset = fabs(offset);
+	return m;
+}
+
 int
 meter_geom_check(const meter_geom *g, double offset, err_rec *e)
 {

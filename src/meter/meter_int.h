@@ -1,13 +1,17 @@
 /*
- * meter_int.h -- internals of the meter shared with its tests: the
- * piecewise coordinate maps that tell the cubature where lobes and steps
- * are.
+ * meter_int.h -- internals shared by the meter's files: the piecewise
+ * coordinate maps that tell the cubature where lobes and steps are
+ * (meter_map.c, tested directly), the apertures and the sample's frame,
+ * and the nested flux integral that meter_flux.c runs and meter_diag.c
+ * looks into.
  */
 #ifndef GONIO_METER_INT_H
 #define GONIO_METER_INT_H
 
+#include <math.h>
 #include <stddef.h>
 
+#include "base/num.h"
 #include "meter/meter.h"
 
 #define MAP_MAX_SEGS 16
@@ -68,51 +72,165 @@ double axis_map_x(const axis_map *m, double u, double *dxdu);
  */
 int axis_map_edges(const axis_map *m, double *u);
 
-/* One region of an integral's final partition. */
-typedef struct meter_region {
-	double lo[2], hi[2];    /* tangent-plane rectangle (x par, y perp) */
-	double val, err;        /* its share of the integral and its error */
-} meter_region;
+/* ---- apertures and the sample's frame --------------------------------- */
+
+/* An aperture: centre direction, tangent axes, half-widths (tan units). */
+typedef struct aperture {
+	vec3 c, e_par, e_perp;
+	double hx, hy;
+} aperture;
+
+/* Aperture centred at polar angle a (degrees, signed: positive on the
+ * specular side, +x) in the plane of incidence. */
+static inline aperture
+aperture_at(double a_deg, const double size[2])
+{
+	aperture ap;
+	double a = a_deg * NUM_DEGREE;
+
+	ap.c = v3(sin(a), 0.0, cos(a));
+	ap.e_perp = v3(0.0, 1.0, 0.0);
+	ap.e_par = v3_cross(ap.e_perp, ap.c);
+	ap.hx = tan(0.5 * size[0] * NUM_DEGREE);
+	ap.hy = tan(0.5 * size[1] * NUM_DEGREE);
+	return ap;
+}
+
+/* Direction for tangent-plane point (x, y) and its solid-angle Jacobian. */
+static inline vec3
+aperture_dir(const aperture *ap, double x, double y, double *jac)
+{
+	double q = 1.0 + x * x + y * y, inv = 1.0 / sqrt(q);
+
+	*jac = inv / q;
+	return v3_scale(v3_add(ap->c, v3_add(v3_scale(ap->e_par, x),
+		v3_scale(ap->e_perp, y))), inv);
+}
+
+/* Tangent-plane coordinates of direction d; -1 when d is not in front. */
+static inline int
+aperture_coords(const aperture *ap, vec3 d, double *x, double *y)
+{
+	double dc = v3_dot(d, ap->c);
+
+	if (dc <= NUM_TINY_COS)
+		return -1;
+	*x = v3_dot(d, ap->e_par) / dc;
+	*y = v3_dot(d, ap->e_perp) / dc;
+	return 0;
+}
 
 /*
- * The sample flux into the receptor at offset g with a reading's
- * tolerances (o->rel_tol, and o->abs_tol GU of the standard's flux), and
- * the regions the adaptive cubature ended with over the aperture it
- * integrated outside (*outer_is_source: the source, else the receptor),
- * in that aperture's tangent-plane coordinates.  *out is allocated (free
- * it); their values add up to the lobe's share of *flux (the diffuse
- * part is integrated apart, without regions).  For pictures and tests.
+ * Tangent-plane x at which the plane z' = 0 of normal n crosses the
+ * aperture (directions there are tangent to the sample), or NUM_NAN when the
+ * line is parallel.  n has no y component, so the horizon is a line of
+ * constant x.
  */
-int meter_flux_regions(const meter_geom *geom, double g, const brdf_inst *b,
-	const meter_opts *o, meter_work *w, meter_region **out, size_t *n,
-	int *outer_is_source, double *flux, err_rec *e);
+static inline double
+aperture_horizon_x(const aperture *ap, vec3 n)
+{
+	double a = v3_dot(ap->c, n), b = v3_dot(ap->e_par, n);
 
-/* What meter_inner_regions reports besides the regions. */
-typedef struct meter_inner {
-	int inner_is_receptor;  /* else the source: the meter swapped them */
-	double point[2];        /* the outer point, outer tangent plane */
-	double mirror[2];       /* its mirror image in the inner tangent plane
-	                         * (NaN when behind it) */
-	double width[2];        /* the lobe's deviations there, x and y, that
-	                         * scale the inner maps */
-	double val, err;        /* the inner integral and its error estimate */
-	long evals;
-	int status;             /* enum cub_status */
-} meter_inner;
+	return fabs(b) > NUM_TINY_COS ? -a / b : NUM_NAN;
+}
 
-/*
- * One inner integral of the flux into the receptor at offset g, as the
- * reading runs it (its tolerances, maps and cells): for the outer
- * aperture's tangent-plane point (NULL: its centre), the lobe's cosine-
- * weighted BRDF integrated over the inner aperture -- the share of light
- * from that direction the lobe reflects into it (without the diffuse
- * part).  *out gets the final partition in the inner aperture's
- * tangent-plane coordinates with each region's share of info->val
- * (allocated: free it).  The outer point must lie in the outer aperture
- * and above the horizon.  For pictures and tests.
- */
-int meter_inner_regions(const meter_geom *geom, double g, const brdf_inst *b,
-	const meter_opts *o, const double *point, meter_work *w,
-	meter_region **out, size_t *n, meter_inner *info, err_rec *e);
+typedef struct sample_frame {
+	vec3 n, tx, ty;         /* sample normal and tangents, world coords */
+} sample_frame;
+
+static inline sample_frame
+sample_frame_of(const meter_geom *g)
+{
+	double t = g->tilt * NUM_DEGREE, r = g->rotation * NUM_DEGREE;
+	sample_frame f;
+	vec3 t1;
+
+	f.n = v3(sin(t), 0.0, cos(t));
+	t1 = v3(cos(t), 0.0, -sin(t));
+	f.tx = v3_add(v3_scale(t1, cos(r)), v3_scale(v3(0, 1, 0), sin(r)));
+	f.ty = v3_cross(f.n, f.tx);
+	return f;
+}
+
+static inline vec3
+to_local(const sample_frame *f, vec3 d)
+{
+	return v3(v3_dot(d, f->tx), v3_dot(d, f->ty), v3_dot(d, f->n));
+}
+
+/* Mirror of d about the sample normal. */
+static inline vec3
+mirror_about(vec3 n, vec3 d)
+{
+	return v3_sub(v3_scale(n, 2.0 * v3_dot(d, n)), d);
+}
+
+/* ---- the nested flux integral (meter_flux.c) ------------------------- */
+
+/* The integrand aborts with this when the reading's budget is spent. */
+#define METER_ABORT_BUDGET 7
+
+/* Inner integrals already done, by outer point (ux, |uy|): a mirrored
+ * point reuses its partner's.  Open addressing, at most half full. */
+typedef struct memo_entry {
+	double ux, uy, val, err;
+	int used;
+} memo_entry;
+
+typedef struct outer_memo {
+	memo_entry *slot;
+	size_t cap, n;          /* cap is 0 or a power of two */
+} outer_memo;
+
+
+typedef struct flux_ctx {
+	const brdf_inst *b;
+	double ks;              /* luminance of s S times the Fresnel scale */
+	aperture src, rec;
+	sample_frame frame;
+	double width;           /* lobe deviation (radians) */
+	int mirror_lobe;
+	double rec_horizon;     /* receptor x of the horizon, or NaN */
+	cub_work *inner;
+	cub_opts inner_opts;
+	cub_rect cells[MAP_MAX_EDGES * MAP_MAX_EDGES];
+	long inner_cap;         /* budget of one inner integral */
+	long used, budget;      /* evaluations so far, and allowed */
+	int budget_hit;         /* an inner integral stopped on its budget */
+	/* the current source direction and the receptor maps about it */
+	vec3 s_world, s_local;
+	axis_map map[2];
+	/* the source maps (fixed for one flux) */
+	axis_map src_map[2];
+	int inner_rc;
+	err_rec *e;
+	int swapped;            /* the receptor is integrated outside */
+	int symmetric;          /* about the plane of incidence (y = 0) */
+	int inner_half;         /* the current inner integral covers y >= 0 */
+	double inner_abs;       /* absolute tolerance of a whole inner integral */
+	outer_memo memo;
+	double diffuse, diffuse_err;    /* the diffuse part, integrated apart */
+	long diffuse_evals;
+} flux_ctx;
+
+/* What meter_flux_tol tells meter_flux_regions about the outer partition. */
+typedef struct flux_trace {
+	int outer_is_source;
+	axis_map map[2];        /* outer u -> tangent-plane coordinates */
+	size_t regions;
+} flux_trace;
+
+
+void meter_flux_ctx_free(flux_ctx *c);
+void meter_inner_widths(const flux_ctx *c, double cos_s, double w[2]);
+int meter_inner_flux(flux_ctx *c, double px, double py, double *jac,
+	double *cos_s, cub_result *res);
+int meter_flux_prepare(flux_ctx *c, const meter_geom *g, double offset,
+	const brdf_inst *b, const meter_opts *o, double rel, double *abs_flux,
+	meter_work *w, err_rec *e);
+int meter_flux_tol(const meter_geom *g, double offset, const brdf_inst *b,
+	const meter_opts *o, double rel, double abs_flux, meter_work *w,
+	double *flux, double *err, long *evals, int *status,
+	flux_trace *trace, err_rec *e);
 
 #endif

@@ -11,7 +11,6 @@
 #include "base/num.h"
 #include "base/parse.h"
 #include "fit/fit.h"
-#include "meter/meter_int.h"
 #include "radout/radw.h"
 #include "tool.h"
 

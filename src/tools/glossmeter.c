@@ -65,13 +65,6 @@ apply_override(meter_instrument *ins, const geom_override *go)
 		ins->geom.tilt = go->tilt;
 }
 
-/* The "custom" instrument: D523 60 deg geometry, gloss or (with an
- * offset) haze, reshaped by the geometry options. */
-static const meter_instrument custom_base = {
-	"custom", "custom geometry", "custom reading", "C",
-	METER_GLOSS, { 60.0, { 0.75, 2.5 }, { 4.4, 11.7 }, 1.567, 0, 0 }, 0.0
-};
-
 static int
 select_instruments(const char *list, const geom_override *go,
 	selection *sel)
@@ -98,10 +91,8 @@ select_instruments(const char *list, const geom_override *go,
 				return 1;
 			}
 			if (strcmp(tok, "custom") == 0) {
-				sel->ins[sel->n] = custom_base;
-				if (go->have_offset && go->offset != 0.0)
-					sel->ins[sel->n].kind = METER_HAZE;
-				sel->n++;
+				sel->ins[sel->n++] = meter_instrument_custom(
+				    go->have_offset ? go->offset : 0.0);
 				continue;
 			}
 			if (m == NULL) {

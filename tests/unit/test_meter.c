@@ -453,6 +453,41 @@ test_plane_symmetry(void **state)
 		}
 }
 
+/* The custom instrument starts from the D523 60 deg geometry and reads
+ * what the named instruments read through the same geometry: gloss
+ * without an offset, haze (their mean side flux) with one. */
+static void
+test_custom_instrument(void **state)
+{
+	const meter_instrument *g60 = meter_instrument_find("d523-60");
+	const meter_instrument *h2 = meter_instrument_find("e430-h2");
+	meter_instrument c = meter_instrument_custom(0.0);
+	brdf_inst b = material("ward-gmd", "alpha_x", 0.02, 0.1);
+	meter_opts o;
+	meter_work w;
+	meter_reading rc, rn;
+	err_rec e;
+
+	(void)state;
+	meter_opts_init(&o);
+	meter_work_init(&w);
+	assert_string_equal(c.id, "custom");
+	assert_int_equal(c.kind, METER_GLOSS);
+	assert_true(memcmp(&c.geom, &g60->geom, sizeof c.geom) == 0);
+	assert_int_equal(meter_read(&c, NULL, &b, &o, &w, &rc, &e), ERR_OK);
+	assert_int_equal(meter_read(g60, NULL, &b, &o, &w, &rn, &e), ERR_OK);
+	assert_true(rc.value == rn.value && rc.evals == rn.evals);
+	c = meter_instrument_custom(-2.0);
+	assert_int_equal(c.kind, METER_HAZE);
+	assert_close(c.offset, 2.0, 0, 0);
+	c.geom = h2->geom;
+	assert_int_equal(meter_geom_check(&c.geom, c.offset, &e), ERR_OK);
+	assert_int_equal(meter_read(&c, NULL, &b, &o, &w, &rc, &e), ERR_OK);
+	assert_int_equal(meter_read(h2, NULL, &b, &o, &w, &rn, &e), ERR_OK);
+	assert_true(rc.value == rn.value && rc.evals == rn.evals);
+	meter_work_free(&w);
+}
+
 static void
 test_bad_geometry(void **state)
 {
@@ -516,6 +551,7 @@ main(void)
 		cmocka_unit_test(test_tilted_diffuser),
 		cmocka_unit_test(test_sample_rotation),
 		cmocka_unit_test(test_plane_symmetry),
+		cmocka_unit_test(test_custom_instrument),
 		cmocka_unit_test(test_bad_geometry),
 		cmocka_unit_test(test_budget_reported),
 	};
