@@ -1,6 +1,7 @@
 # gonio -- appearance standards for reflection models and renderers.
 #
-#   make            library and tools (build/)
+#   make            library and tools (build/); never installs packages
+#   make deps       install (as root) or name the Debian packages needed
 #   make check      unit tests, tool tests, man-page lint and examples,
 #                   then the unit and tool tests again under ASan + UBSan
 #   make demo       standard readings of example materials into out/
@@ -36,17 +37,24 @@ BINS            := $(TOOLS:%=$(BUILD)/bin/%)
 TEST_BINS       := $(TESTS:%=$(BUILD)/tests/%)
 BENCH_BINS      := $(BENCHES:%=$(BUILD)/bench/%)
 
-# Recursive (=) so pkg-config runs only after `deps` has installed it.
+# pkg-config runs once per query and make run, on first use (so `make deps`
+# and `make clean` need none); a failed query stops the build with the way
+# out instead of a missing png.h later.  Each variable below replaces
+# itself with its value when first expanded.
 PKGS       = libpng OpenEXR
-DEP_CFLAGS = $(shell pkg-config --cflags $(PKGS))
-DEP_LIBS   = $(shell pkg-config --libs $(PKGS))
-TEST_LIBS  = $(shell pkg-config --libs cmocka)
+pkg_run    = $(shell pkg-config $(1) 2>/dev/null && echo pkg-config-ok)
+pkg_check  = $(if $(filter pkg-config-ok,$(1)),$(filter-out pkg-config-ok,$(1)),$(error \
+	pkg-config $(2) failed; 'make deps' installs the packages (as root) or names them))
+pkg_query  = $(call pkg_check,$(call pkg_run,$(1)),$(1))
+DEP_CFLAGS = $(eval DEP_CFLAGS := $(call pkg_query,--cflags $(PKGS)))$(DEP_CFLAGS)
+DEP_LIBS   = $(eval DEP_LIBS := $(call pkg_query,--libs $(PKGS)))$(DEP_LIBS)
+TEST_LIBS  = $(eval TEST_LIBS := $(call pkg_query,--libs cmocka))$(TEST_LIBS)
 
 ALL_CFLAGS  = $(WARN) -D_POSIX_C_SOURCE=200809L -Isrc -pthread \
 	      $(DEP_CFLAGS) $(CFLAGS) $(EXTRA_CFLAGS)
 ALL_LDFLAGS = -pthread $(LDFLAGS) $(EXTRA_LDFLAGS)
 
-.PHONY: all deps deps-check check unit-tests tool-tests man-lint man-examples \
+.PHONY: FORCE all deps deps-check check unit-tests tool-tests man-lint man-examples \
 	regress sanitize valgrind demo bench figures install uninstall clean bless
 .SUFFIXES:
 # Objects are intermediate files of the pattern rules; keep them.
@@ -63,7 +71,18 @@ deps-check:
 # `make V=1` shows the full commands.
 Q = $(if $(V),,@)
 
-$(BUILD)/obj/%.o: %.c | deps
+# The compiler and its flags, recorded so that changing them (`make
+# CC=clang`, another CFLAGS) rebuilds the objects; the file is rewritten
+# only when they differ.
+BUILD_FLAGS = $(CC) $(ALL_CFLAGS) | $(CC) $(ALL_LDFLAGS)
+$(BUILD)/flags: FORCE
+	@mkdir -p $(dir $@)
+	@printf '%s\n' '$(subst ','\'',$(BUILD_FLAGS))' >$@.new; \
+	if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
+
+FORCE:
+
+$(BUILD)/obj/%.o: %.c $(BUILD)/flags
 	@mkdir -p $(dir $@)
 	@$(if $(V),,echo "  CC      $<")
 	$(Q)$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
@@ -73,23 +92,21 @@ $(LIB): $(LIB_OBJ)
 	$(Q)rm -f $@
 	$(Q)$(AR) rcs $@ $(LIB_OBJ)
 
-$(BUILD)/bin/%: $(BUILD)/obj/src/tools/%.o $(TOOL_COMMON_OBJ) $(LIB)
+$(BUILD)/bin/%: $(BUILD)/obj/src/tools/%.o $(TOOL_COMMON_OBJ) $(LIB) $(BUILD)/flags
 	@mkdir -p $(dir $@)
 	@$(if $(V),,echo "  LD      $@")
 	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $< $(TOOL_COMMON_OBJ) $(LIB) $(DEP_LIBS) -lm
 
-$(BUILD)/tests/%: $(BUILD)/obj/tests/unit/%.o $(TEST_COMMON_OBJ) $(LIB) | deps-check
+$(BUILD)/tests/%: $(BUILD)/obj/tests/unit/%.o $(TEST_COMMON_OBJ) $(LIB) \
+		$(BUILD)/flags
 	@mkdir -p $(dir $@)
 	@$(if $(V),,echo "  LD      $@")
 	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $< $(TEST_COMMON_OBJ) $(LIB) $(DEP_LIBS) $(TEST_LIBS) -lm
 
-$(BUILD)/bench/%: $(BUILD)/obj/tests/bench/%.o $(LIB)
+$(BUILD)/bench/%: $(BUILD)/obj/tests/bench/%.o $(LIB) $(BUILD)/flags
 	@mkdir -p $(dir $@)
 	@$(if $(V),,echo "  LD      $@")
 	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $< $(LIB) $(DEP_LIBS) -lm
-
-# Test objects need cmocka's headers before they compile.
-$(TEST_SRC:%.c=$(BUILD)/obj/%.o) $(TEST_COMMON_OBJ): | deps-check
 
 # ---- tests ---------------------------------------------------------------
 
@@ -105,7 +122,7 @@ unit-tests: $(TEST_BINS) $(BINS)
 tool-tests: $(BINS)
 	@scripts/run-tests tools $(BUILD)/bin tests/tools/*.sh
 
-man-lint: deps-check
+man-lint:
 	mandoc -T lint -W warning $(MANS)
 
 man-examples: $(BINS)
@@ -125,7 +142,8 @@ valgrind: $(TEST_BINS)
 
 # ---- products ------------------------------------------------------------
 
-demo: $(BINS)
+demo: deps
+	$(MAKE) all
 	@scripts/demo $(BUILD)/bin $(OUT)
 
 bench: $(BENCH_BINS) $(BINS)

@@ -5,8 +5,15 @@ BINDIR   ?= $(PREFIX)/bin
 MANDIR   ?= $(PREFIX)/share/man
 SHAREDIR ?= $(PREFIX)/share/gonio
 
-CC       ?= cc
-AR       ?= ar
+# CC and AR have built-in defaults in GNU make, so `?=` would never apply:
+# set them only while they still hold those defaults, leaving `make CC=clang`
+# and CC from the environment in charge.
+ifeq ($(origin CC),default)
+CC        = cc
+endif
+ifeq ($(origin AR),default)
+AR        = ar
+endif
 CFLAGS   ?= -O2 -g
 LDFLAGS  ?=
 

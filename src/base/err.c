@@ -15,7 +15,7 @@ err_clear(err_rec *e)
 	e->msg[0] = '\0';
 }
 
-static void
+static __attribute__((format(printf, 5, 0))) void
 err_vfill(err_rec *e, int code, const char *file, long line,
 	const char *fmt, va_list ap)
 {

@@ -47,7 +47,7 @@ axis_map_build(axis_map *m, double lo, double hi, const double *cuts,
 	m->odd = 0;
 	for (i = 0; i < m->n; i++) {
 		map_seg *sg = &m->seg[i];
-		double best = INFINITY;
+		double best = (double)INFINITY;
 		int k = -1;
 
 		sg->x0 = x[i];

@@ -31,7 +31,7 @@ render_opts_default(render_opts *o)
 	o->raypath = ".";
 }
 
-static void
+static __attribute__((format(printf, 2, 3))) void
 add_plan(render_ctx *c, const char *fmt, ...)
 {
 	char buf[512];
