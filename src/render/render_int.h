@@ -11,7 +11,7 @@
 #define RT_FTINY 1e-6
 /* Radiance's Fresnel estimate for pure specular plastic and metal. */
 #define RT_FRESNEL(c) (exp(-5.85 * (c)) - 0.00287989916)
-#define RT_FRESNEL_MIN_SPEC 0.018
+#define RT_FRESNEL_MIN_SPEC 0.017999
 /* Distant sources wider than this (radians) are sampled over their cone,
  * narrower ones at the centre (rpict -ds .25 -dj 0). */
 #define RT_DISTANT_SPLIT 0.25

@@ -19,6 +19,7 @@ typedef struct shade_pt {
 	double t;               /* ray length */
 	int prim;
 	int flat;
+	int bent;               /* a texture perturbed the normal */
 } shade_pt;
 
 /*
@@ -336,6 +337,7 @@ typedef struct normal_dat {
 	double scol[3];         /* S s */
 	double rdiff;
 	int refl, pure;
+	int fresnel;            /* pure, with the Fresnel estimate */
 	vec3 u, v;              /* tangent frame about n */
 } normal_dat;
 
@@ -350,13 +352,21 @@ dir_normal(rt_thread *t, void *ctx, vec3 l, double omega, double coef[3])
 	if (ldot <= RT_FTINY)
 		return;                 /* grazing or behind: no transmission */
 	if (nd->rdiff > RT_FTINY) {
-		dt = ldot * omega * nd->rdiff / NUM_PI;
+		/* a smooth surface with a Fresnel-adjusted mirror reflects
+		 * that fraction of each light away from the diffuse part, at
+		 * the light's angle (normal.c's dirnorm) */
+		double rdiff = nd->fresnel ? nd->rdiff * (1 - RT_FRESNEL(ldot)) :
+			nd->rdiff;
+
+		dt = ldot * omega * rdiff / NUM_PI;
 		for (i = 0; i < 3; i++)
 			coef[i] += nd->mcol[i] * dt;
 	}
 	if (nd->refl && !nd->pure) {
-		/* Radiance widens the lobe by the source on flat surfaces */
-		double a2 = nd->m->alpha2 + (sp->flat ? omega / (4 * NUM_PI) : 0);
+		/* Radiance widens the lobe by the source on flat surfaces
+		 * whose normal no texture bends */
+		double a2 = nd->m->alpha2 + (sp->flat && !sp->bent ?
+			omega / (4 * NUM_PI) : 0);
 		double p[2], f;
 		vec3 vv = v3_scale(sp->d, -1);
 		vec3 ll = v3(v3_dot(l, nd->u), v3_dot(l, nd->v), ldot);
@@ -385,7 +395,8 @@ shade_normal(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 	nd.sp = sp;
 	memcpy(nd.mcol, m->col, sizeof nd.mcol);
 	nd.pure = m->alpha2 <= RT_FTINY;
-	if (nd.pure && rspec >= RT_FRESNEL_MIN_SPEC) {
+	nd.fresnel = nd.pure && rspec >= RT_FRESNEL_MIN_SPEC;
+	if (nd.fresnel) {
 		fest = RT_FRESNEL(pdot);
 		rspec += fest * (1 - rspec);
 	}
@@ -653,6 +664,7 @@ apply_textures(rt_thread *t, const rt_prim *p, shade_pt *sp)
 			pn = v3_normalize(&sum) == 0 ? sum : sp->ng;
 		}
 	}
+	sp->bent = v3_dot(pert, pert) > RT_FTINY * RT_FTINY;
 	newdot = -v3_dot(sp->d, pn);
 	if ((newdot > 0) != (sp->rod > 0)) {
 		pn = v3_add(pn, v3_scale(sp->d, 2 * newdot));
@@ -690,6 +702,7 @@ rt_trace(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,
 	sp.t = h.t;
 	sp.prim = h.prim;
 	sp.flat = p->flat;
+	sp.bent = 0;
 	sp.ng = rt_prim_normal(p, sp.p);
 	sp.rod = -v3_dot(dir, sp.ng);
 	if (sp.rod < 0) {

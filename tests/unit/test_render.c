@@ -232,6 +232,63 @@ test_plastic_highlight(void **state)
 	}
 }
 
+/*
+ * Smooth plastic and metal with a specularity of at least 0.017999: the
+ * mirror takes s + F(cos_v)(1 - s) with F(c) = exp(-5.85 c) - 0.00287989916,
+ * and each light's diffuse part is further reduced by 1 - F(cos_l) at its
+ * own angle (normal.c's dirnorm), giving
+ *	L omega cos_l C (1 - s_v) (1 - F(cos_l)) / pi.
+ * Below the threshold neither happens: L omega cos_l C (1 - s) / pi.  The
+ * first case is the tile that read 1.545e-3 before (rtrace: 8.717948e-4,
+ * red, with the light at cosine 0.142 and L = 1000).
+ */
+static void
+test_smooth_fresnel(void **state)
+{
+	static const struct {
+		const char *type;
+		double spec, cl;
+	} cases[] = {
+		{ "plastic", 0.05, 0.142 }, { "metal", 0.5, 0.6 },
+		{ "plastic", 0.017999, 0.3 }, { "plastic", 0.0179, 0.3 },
+	};
+	size_t i;
+
+	(void)state;
+	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		double C[3] = { 0.6, 0.5, 0.4 }, L = 1000, s = cases[i].spec;
+		double cl = cases[i].cl, sl = sqrt(1 - cl * cl);
+		double omega = 2 * NUM_PI * (1 - cos(0.25 * NUM_DEGREE));
+		vec3 dir = v3(0, 0.5, -1), org = v3(0, -0.5, 1);
+		double cv = 1 / v3_len(dir), rgb[3], sv = s, fl = 0;
+		char text[1024];
+		fixture f;
+		int k;
+
+		if (s >= 0.017999) {
+			sv = s + (exp(-5.85 * cv) - 0.00287989916) * (1 - s);
+			fl = exp(-5.85 * cl) - 0.00287989916;
+		}
+		snprintf(text, sizeof text,
+			"void %s tile 0 0 5 %g %g %g %.17g 0\n"
+			"tile polygon t 0 0 12 -1 -1 0 1 -1 0 1 1 0 -1 1 0\n"
+			"void light sun 0 0 3 %g %g %g\n"
+			"sun source s 0 0 4 %.17g 0 %.17g 0.5\n", cases[i].type,
+			C[0], C[1], C[2], s, L, L, L, sl, cl);
+		setup(&f, text, NULL);
+		trace_mean(&f, org, dir, 1, rgb);
+		for (k = 0; k < 3; k++) {
+			double want = L * omega * cl * C[k] * (1 - sv) * (1 - fl) /
+				NUM_PI;
+
+			assert_close(rgb[k], want, 0, 1e-9);
+		}
+		if (i == 0)
+			assert_close(rgb[0], 8.717948e-4, 0, 1e-6);
+		teardown(&f);
+	}
+}
+
 /* A mirror shows the light behind the eye in its own colour, and its
  * back is black. */
 static void
@@ -868,7 +925,6 @@ test_texfunc(void **state)
 	};
 	double C[3] = { 0.7, 0.5, 0.3 }, L = 5000, sp = 0.05;
 	double half = 1.0 / 2 * NUM_DEGREE, omega = 2 * NUM_PI * (1 - cos(half));
-	double a2 = 0.05 * 0.05 + omega / (4 * NUM_PI);
 	vec3 l = v3(0, -0.6, 0.8), p = v3(0.3, 0.4, 0), dir;
 	size_t i;
 
@@ -877,6 +933,10 @@ test_texfunc(void **state)
 	v3_normalize(&dir);
 	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
 		vec3 n = v3(cases[i].px, cases[i].py, 1), v = v3_scale(dir, -1);
+		int bent = cases[i].px != 0 || cases[i].py != 0;
+		/* the lobe is widened by the source only where no texture
+		 * bends the normal (normal.c: SP_FLAT without a texture) */
+		double a2 = 0.05 * 0.05 + (bent ? 0 : omega / (4 * NUM_PI));
 		double rgb[3], newdot, fs;
 		char text[2048];
 		fixture f;
@@ -901,6 +961,61 @@ test_texfunc(void **state)
 
 			assert_close(rgb[k], want, 1e-12, 1e-9);
 		}
+		teardown(&f);
+	}
+}
+
+/*
+ * The widening of the lobe by the source's solid angle happens on flat
+ * surfaces only when no texture bends the normal: under a 5 degree sun,
+ * with alpha = 0.02, seen in the mirror direction of the (perturbed)
+ * normal, alpha^2 + omega/(4 pi) nearly halves the peak.  A texture whose
+ * perturbation is zero bends nothing, so it keeps the widening.
+ */
+static void
+test_texture_no_widening(void **state)
+{
+	static const struct {
+		const char *mods;
+		double px;
+		int widened;
+	} cases[] = {
+		{ "void plastic pl 0 0 5 0.5 0.5 0.5 0.05 0.02\n"
+		  "pl texfunc mat 4 0.01 0 0 . 0 0\n", 0.01, 0 },
+		{ "void plastic pl 0 0 5 0.5 0.5 0.5 0.05 0.02\n"
+		  "pl texfunc mat 4 0 0 0 . 0 0\n", 0, 1 },
+		{ "void plastic mat 0 0 5 0.5 0.5 0.5 0.05 0.02\n", 0, 1 },
+	};
+	double L = 1000, omega = 2 * NUM_PI * (1 - cos(2.5 * NUM_DEGREE));
+	vec3 l = v3(0, -0.6, 0.8), p = v3(0.3, 0.4, 0);
+	size_t i;
+
+	(void)state;
+	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		vec3 n = v3(cases[i].px, 0, 1), v, dir;
+		double a2 = 0.02 * 0.02, rgb[3], want, other;
+		char text[2048];
+		fixture f;
+
+		v3_normalize(&n);
+		/* the eye in the mirror direction of l about n */
+		v = v3_sub(v3_scale(n, 2 * v3_dot(l, n)), l);
+		dir = v3_scale(v, -1);
+		want = L * omega * v3_dot(l, n) * (0.5 * 0.95 / NUM_PI + 0.05 *
+			gmd_formula(l, v, n, a2 + (cases[i].widened ?
+			omega / (4 * NUM_PI) : 0)));
+		other = L * omega * v3_dot(l, n) * (0.5 * 0.95 / NUM_PI + 0.05 *
+			gmd_formula(l, v, n, a2 + (cases[i].widened ? 0 :
+			omega / (4 * NUM_PI))));
+		assert_true(fabs(want - other) > 0.1 * want);
+		snprintf(text, sizeof text, "%s"
+			"mat polygon floor 0 0 12 -10 -10 0 10 -10 0 10 10 0 -10 10 0\n"
+			"void light sun 0 0 3 %g %g %g\n"
+			"sun source s 0 0 4 0 -0.6 0.8 5\n", cases[i].mods, L, L, L);
+		setup(&f, text, NULL);
+		trace_mean(&f, v3_sub(p, v3_scale(dir, 4)), dir, 1, rgb);
+		assert_close(rgb[0], want, 0, 1e-9);
+		assert_close(rgb[2], want, 0, 1e-9);
 		teardown(&f);
 	}
 }
@@ -1068,6 +1183,7 @@ main(void)
 		cmocka_unit_test(test_shadow),
 		cmocka_unit_test(test_sphere_light),
 		cmocka_unit_test(test_plastic_highlight),
+		cmocka_unit_test(test_smooth_fresnel),
 		cmocka_unit_test(test_mirror),
 		cmocka_unit_test(test_sky_and_ambient),
 		cmocka_unit_test(test_view),
@@ -1078,6 +1194,7 @@ main(void)
 		cmocka_unit_test(test_plasfunc_metfunc),
 		cmocka_unit_test(test_brtdfunc),
 		cmocka_unit_test(test_texfunc),
+		cmocka_unit_test(test_texture_no_widening),
 		cmocka_unit_test(test_texfunc_shared),
 		cmocka_unit_test(test_texfunc_errors),
 		cmocka_unit_test(test_setup_errors),
