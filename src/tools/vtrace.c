@@ -28,6 +28,7 @@ typedef struct settings {
 	double exposure;
 	int allow_commands;
 	int stats;
+	int rays;               /* -i: the ray mode */
 	int nfiles;
 	char **files;
 } settings;
@@ -55,6 +56,8 @@ usage(FILE *fp)
 		"  -simulate needed|all  skip what the scene does not need "
 		"(default), or not\n"
 		"  -allow-commands  run !command lines of scene files\n"
+		"  -i               rays 'ox oy oz dx dy dz' on stdin, one "
+		"'r g b' radiance a line out\n"
 		"  -stats           rays by kind, what was switched off, time\n"
 		"  -defaults        print the settings and exit\n"
 		"  -h               this help\n", prog);
@@ -213,6 +216,8 @@ parse_args(settings *s, int argc, char **argv, err_rec *e)
 					"'%s' (needed or all)", argv[i]);
 		} else if (strcmp(a, "-stats") == 0) {
 			s->stats = 1;
+		} else if (strcmp(a, "-i") == 0) {
+			s->rays = 1;
 		} else {
 			return err_set(e, ERR_INPUT, "unknown option '%s'", a);
 		}
@@ -292,12 +297,73 @@ print_stats(const render_ctx *c, const settings *s)
 		(int)sysconf(_SC_NPROCESSORS_ONLN));
 }
 
+static int read_scene(const settings *s, scene *sc, render_ctx **c,
+	err_rec *e);
+
+/* -i: rays on standard input, radiances on standard output. */
+static int
+ray_mode(settings *s)
+{
+	scene sc;
+	render_ctx *c = NULL;
+	double *rays = NULL, *rgb = NULL;
+	size_t n = 0;
+	err_rec e;
+	int rc;
+
+	err_clear(&e);
+	if (s->nfiles == 0)
+		return usage_error("-i reads rays on standard input: name the "
+			"scene files");
+	if (s->nout > 0)
+		return usage_error("-i writes to standard output, not -o files");
+	if ((rc = read_scene(s, &sc, &c, &e)) == ERR_OK &&
+	    (rc = render_rays_read(stdin, "standard input", &rays, &n, &e)) ==
+	    ERR_OK) {
+		rgb = malloc((n ? n : 1) * 3 * sizeof *rgb);
+		rc = rgb == NULL ? err_set(&e, ERR_NOMEM, "out of memory") :
+			render_rays(c, rays, n, rgb, &e);
+	}
+	if (rc == ERR_OK)
+		rc = render_rays_write(stdout, "standard output", rgb, n, &e);
+	free(rays);
+	free(rgb);
+	render_free(c);
+	scene_free(&sc);
+	if (rc != ERR_OK)
+		return tool_fail(prog, &e);
+	return tool_close_stdout(prog);
+}
+
+/* Read the scene files (standard input without any) and set up. */
+static int
+read_scene(const settings *s, scene *sc, render_ctx **c, err_rec *e)
+{
+	scene_opts so;
+	int rc = ERR_OK, i;
+
+	scene_init(sc);
+	so.allow_commands = s->allow_commands;
+	so.command_option = "-allow-commands";
+	if (s->nfiles == 0)
+		rc = scene_read_file(sc, "-", &so, e);
+	for (i = 0; i < s->nfiles && rc == ERR_OK; i++)
+		rc = scene_read_file(sc, s->files[i], &so, e);
+	if (rc == ERR_OK)
+		rc = render_new(c, sc, &s->ro, e);
+	if (rc != ERR_OK)
+		return rc;
+	for (i = 0; i < render_warning_count(*c); i++)
+		fprintf(stderr, "%s: warning: %s\n", prog,
+			render_warning_line(*c, i));
+	return ERR_OK;
+}
+
 int
 main(int argc, char **argv)
 {
 	settings s;
 	scene sc;
-	scene_opts so;
 	render_ctx *c = NULL;
 	img_image im = { 0, 0, NULL };
 	img_write_opts wo;
@@ -322,6 +388,9 @@ main(int argc, char **argv)
 		fprintf(stderr, "%s: try '%s -h'\n", prog, prog);
 		return err_exit_status(rc);
 	}
+	s.ro.raypath = raypath != NULL && raypath[0] ? raypath : ".";
+	if (s.rays)
+		return ray_mode(&s);
 	if (s.nout == 0 && isatty(STDOUT_FILENO))
 		return usage_error("will not write a picture to a terminal; "
 			"use -o file or redirect the output");
@@ -330,26 +399,12 @@ main(int argc, char **argv)
 		return usage_error("only HDR goes to standard output; use -o");
 	if ((rc = render_view_check(&s.view, &e)) != ERR_OK)
 		return tool_fail(prog, &e);
-	s.ro.raypath = raypath != NULL && raypath[0] ? raypath : ".";
 
-	scene_init(&sc);
-	so.allow_commands = s.allow_commands;
-	so.command_option = "-allow-commands";
-	if (s.nfiles == 0)
-		rc = scene_read_file(&sc, "-", &so, &e);
-	for (i = 0; i < s.nfiles && rc == ERR_OK; i++)
-		rc = scene_read_file(&sc, s.files[i], &so, &e);
-	if (rc != ERR_OK) {
+	if ((rc = read_scene(&s, &sc, &c, &e)) != ERR_OK) {
+		render_free(c);
 		scene_free(&sc);
 		return tool_fail(prog, &e);
 	}
-	if ((rc = render_new(&c, &sc, &s.ro, &e)) != ERR_OK) {
-		scene_free(&sc);
-		return tool_fail(prog, &e);
-	}
-	for (i = 0; i < render_warning_count(c); i++)
-		fprintf(stderr, "%s: warning: %s\n", prog,
-			render_warning_line(c, i));
 	render_view_resolution(&s.view, &s.xres, &s.yres);
 	if ((rc = img_alloc(&im, s.xres, s.yres, &e)) != ERR_OK)
 		goto done;

@@ -95,6 +95,44 @@ vtrace -x 8 -y 8 -o out.png bad.rad 2> err
 printf 'void plastic m 0 0 5 1 1 1 0 0\n!echo m sphere s 0 0 4 0 3 0 1\n' > cmd.rad
 vtrace -x 8 -y 8 -allow-commands -o cmd.hdr cmd.rad || fail "-allow-commands"
 
+# -i: one radiance a ray.  The smooth tile under a light at cosine 0.142
+# against the closed form L omega c C (1 - s_v) (1 - F(c)) / pi (Radiance's
+# rtrace reads the same: 8.717948e-04 7.264956e-04 5.811965e-04).
+cat > tile.rad <<'END'
+void light sun 0 0 3 1000 1000 1000
+sun source s 0 0 4 0.989866658 0 0.142 0.5
+void plastic tile 0 0 5 .6 .5 .4 .05 0
+tile polygon t 0 0 12 -1 -1 0 1 -1 0 1 1 0 -1 1 0
+END
+printf '# eye above the tile\n0 -0.5 1 0 0.5 -1\n\n0 0 1 0 0 -1\n' > rays
+vtrace -i tile.rad < rays > rays.out || fail "-i"
+[ "$(wc -l < rays.out)" -eq 2 ] || fail "-i: $(wc -l < rays.out) lines for 2 rays"
+awk 'NR == 1 {
+	c = 0.142; pi = atan2(0, -1); om = 2 * pi * (1 - cos(0.25 * pi / 180))
+	cv = 1 / sqrt(1.25); F = exp(-5.85 * cv) - 0.00287989916
+	sv = 0.05 + F * 0.95; Fl = exp(-5.85 * c) - 0.00287989916
+	want = 1000 * om * c * 0.6 * (1 - sv) * (1 - Fl) / pi
+	d = $1 / want - 1; if (d < 0) d = -d
+	exit !(NF == 3 && d < 1e-6) }' rays.out ||
+	fail "-i tile: $(head -n 1 rays.out)"
+# bad rays: a located message, exit 1, nothing on standard output
+check_bad_ray() {   # expected message fragment, input
+	printf '%s\n' "$2" | vtrace -i tile.rad > bad.out 2> err
+	rc=$?
+	[ $rc -eq 1 ] || fail "-i exit $rc for: $2"
+	grep -q "^vtrace: standard input:[0-9]*: .*$1" err ||
+		fail "-i message '$(cat err)' lacks '$1'"
+	[ ! -s bad.out ] || fail "-i partial output for: $2"
+}
+check_bad_ray "5 numbers where a ray needs 6" "0 0 1 0 0 -1
+0 0 1 0 0"
+check_bad_ray "more than 6 numbers" "0 0 1 0 0 -1 7"
+check_bad_ray "dz: 'x' is not a finite number" "0 0 1 0 0 x"
+check_bad_ray "the direction is zero" "0 0 1 0 0 0"
+check_bad_ray "oy: 'inf' is not a finite number" "0 inf 1 0 0 -1"
+printf '0 0 1 0 0 -1\n' | vtrace -i > /dev/null 2> err
+[ $? -eq 1 ] && grep -q 'name the scene files' err || fail "-i without a scene"
+
 # usage errors and missing files
 vtrace -x 0 -o u.hdr s.rad 2> err; [ $? -eq 1 ] || fail "-x 0 accepted"
 vtrace -bogus s.rad 2> err; [ $? -eq 1 ] || fail "unknown option accepted"
