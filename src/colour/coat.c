@@ -118,11 +118,13 @@ coat_ss_eval(const coat *c, vec3 l, vec3 v, double rho[3])
 		rho[0] = rho[1] = rho[2] = 0.0;
 		return;
 	}
+	t = coat_transmit(c->ior, l.z) * coat_transmit(c->ior, v.z);
 	if (c->ss == COAT_SS_SUM) {
 		flop_base_eval(&c->base, l, v, rho);
+		for (k = 0; k < 3; k++)
+			rho[k] *= t;
 		return;
 	}
-	t = coat_transmit(c->ior, l.z) * coat_transmit(c->ior, v.z);
 	g = coat_internal_aspect(c, l, v);
 	if (c->ss == COAT_SS_BARE) {
 		t /= c->ior * c->ior;
@@ -307,17 +309,17 @@ coat_alpha_for_gloss(double ior, const meter_instrument *ins, double gloss,
 	return ERR_INPUT;
 }
 
-void
-coat_cal_args(const coat *c, double args[COAT_CAL_NARGS])
+int
+coat_cal_args(const coat *c, double args[FLOP_CAL_MAXARGS])
 {
-	int n = FLOP_CAL_NARGS;
+	int n = flop_cal_args(&c->base, args), k = COAT_CAL_FIRST;
 
-	flop_cal_args(&c->base, args);
-	args[n++] = (double)c->ss;
-	args[n++] = (double)c->surface;
-	args[n++] = c->ior;
-	args[n++] = c->alpha;
-	args[n++] = c->illumination;
+	args[k++] = (double)c->ss;
+	args[k++] = (double)c->surface;
+	args[k++] = c->ior;
+	args[k++] = c->alpha;
+	args[k++] = c->illumination;
+	return n;
 }
 
 int
@@ -326,9 +328,9 @@ coat_write_rad(FILE *fp, const char *name, const flop_base *b,
 {
 	static const char *const base_fn[3] = { "flop_r", "flop_g", "flop_b" };
 	static const char *const coat_fn[3] = { "coat_r", "coat_g", "coat_b" };
-	double args[COAT_CAL_NARGS];
+	double args[FLOP_CAL_MAXARGS];
 	radw_brtd m;
-	int k;
+	int k, n;
 
 	memset(&m, 0, sizeof m);
 	for (k = 0; k < 3; k++) {
@@ -337,13 +339,12 @@ coat_write_rad(FILE *fp, const char *name, const flop_base *b,
 		m.brtd[k] = c != NULL ? coat_fn[k] : base_fn[k];
 	}
 	m.funcfile = COAT_CAL_FILE;
-	/* front, back and transmitted diffuse stay 0: the base coat is all in
-	 * the functions */
-	if (c != NULL)
-		coat_cal_args(c, args);
-	else
-		flop_cal_args(b, args);
+	/* the front diffuse reals carry the base's Lambertian part; back and
+	 * transmitted diffuse stay 0 */
+	for (k = 0; k < 3; k++)
+		m.front[k] = (c != NULL ? &c->base : b)->diffuse[k];
+	n = c != NULL ? coat_cal_args(c, args) : flop_cal_args(b, args);
 	m.args = args;
-	m.nargs = c != NULL ? COAT_CAL_NARGS : FLOP_CAL_NARGS;
+	m.nargs = n;
 	return radw_brtdfunc(fp, name, &m, e);
 }

@@ -162,23 +162,25 @@ int coat_alpha_for_gloss(double ior, const meter_instrument *ins,
 
 /*
  * The real arguments of cal/flop.cal's coat functions coat_r, coat_g,
- * coat_b and of the mirror variable coat_mirror, after the base coat's
- * FLOP_CAL_NARGS (A10..A37): A38 rho_ss form (0 sum, 1 through, 2 bare),
- * A39 first surface (0 mirror, 1 glossy), A40 n, A41 alpha (0 for the
- * mirror), A42 illumination angle of the readings, degrees.
+ * coat_b and of the mirror variable coat_mirror: flop_cal_args with its
+ * coat slots (A27..A31, args[COAT_CAL_FIRST..]) filled: rho_ss form
+ * (0 sum, 1 through, 2 bare), first surface (0 mirror, 1 glossy), n,
+ * alpha (0 for the mirror), illumination angle of the readings, degrees.
+ * Returns the number written.
  */
-#define COAT_CAL_NARGS (FLOP_CAL_NARGS + 5)
-void coat_cal_args(const coat *c, double args[COAT_CAL_NARGS]);
+#define COAT_CAL_FIRST 17
+int coat_cal_args(const coat *c, double args[FLOP_CAL_MAXARGS]);
 
 /* The function file of both, as BRTDfunc names it. */
 #define COAT_CAL_FILE "flop.cal"
 
 /*
  * Write a Radiance BRTDfunc material called name: the base coat alone when
- * c is NULL (functions flop_r flop_g flop_b, 9 + FLOP_CAL_NARGS reals),
- * else the coated paint (functions coat_r coat_g coat_b, the mirror as
- * coat_mirror in the three reflection strings, 9 + COAT_CAL_NARGS reals).
- * The nine diffuse reals are 0: the whole base coat is in the functions.
+ * c is NULL (functions flop_r flop_g flop_b), else the coated paint
+ * (functions coat_r coat_g coat_b, the mirror as coat_mirror in the three
+ * reflection strings); 9 + flop_cal_args reals.  The front diffuse reals
+ * are the base's diffuse[] (flop_base), which the functions subtract
+ * (over pi) from the BRDF they return; the other six are 0.
  * Written by radw_brtdfunc (radout/radw.h: 12 significant digits);
  * ERR_INPUT for a name that is not one word, ERR_SYSTEM on a write error.
  */

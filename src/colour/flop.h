@@ -46,20 +46,35 @@
  * aspecular angles with the detector above the horizon.  Every error is
  * reported with file:line.
  *
- * Interpolants (flop_fit).  Per channel (L*, a*, b*) a second-degree
- * polynomial c0 + c1 u + c2 u^2 in u = gamma (FLOP_QUAD, Alman) or
- * u = ln gamma (FLOP_LNGAMMA), fitted exactly through 3 angles and by least
- * squares through more.  Only angles gamma > 0 are fitted: ln gamma needs
- * it, and the BRDF below sees only the unsigned aspect angle, so a reading
- * on the far side of the specular direction (gamma < 0, from a different
- * detector position) cannot be represented; both interpolants therefore
- * leave such readings out of fits and of hold-out scores alike.
+ * Interpolants (flop_fit), per channel (L*, a*, b*):
  *
- * Evaluation clamps gamma to the fitted range [lo, hi] (the value at the
- * nearest end is held), and with FLOP_CLAMP_HOLD (the default, Westlund &
- * Meyer §3) a channel whose polynomial has its stationary point inside
- * (lo, hi) holds the stationary value for all larger gamma, so that every
- * channel is monotone in gamma.  FLOP_CLAMP_NONE keeps the polynomial.
+ *   FLOP_PCHIP    (the default) a shape-preserving piecewise cubic Hermite
+ *                 interpolant in u = ln gamma (Fritsch & Carlson 1980, with
+ *                 the slopes of Fritsch & Butland 1984: harmonic means inside,
+ *                 a one-sided three-point formula at the ends, 0 where the
+ *                 readings turn).  It passes through every fitted reading,
+ *                 and between two neighbouring readings it stays between
+ *                 them: monotone where the readings are, no overshoot.  Two
+ *                 fitted angles give the straight line in ln gamma.
+ *   FLOP_QUAD     Alman's quadratic c0 + c1 u + c2 u^2 in u = gamma, the
+ *                 interpolant of Westlund & Meyer §3, with its hold (below).
+ *   FLOP_LNGAMMA  the same quadratic in u = ln gamma.
+ *
+ * The quadratics are exact through 3 angles and least squares through
+ * more.  Only angles gamma > 0 are fitted: ln gamma needs it, and the BRDF
+ * below sees only the unsigned aspect angle, so a reading on the far side
+ * of the specular direction (gamma < 0, from a different detector
+ * position) cannot be represented; every interpolant therefore leaves such
+ * readings out of fits and of hold-out scores alike.
+ *
+ * Evaluation clamps gamma to the fitted range [lo, hi]: the value at the
+ * nearest end is held.  With FLOP_CLAMP_HOLD (the paper's clamp, after
+ * Alman) a quadratic channel whose stationary point lies inside (lo, hi)
+ * also holds the stationary value for all larger gamma, so that it is
+ * monotone.  The caveat: when the quadratic turns inside the fitted range
+ * the hold moves the fitted readings beyond the turn (green-metallic-paint:
+ * L* 7.07 instead of the reading 17.04 at 110).  FLOP_CLAMP_NONE keeps the
+ * polynomial.  FLOP_PCHIP needs no such clamp, and ignores it.
  *
  * Ownership: a flop_set owns its samples (flop_set_free); all other
  * structures are plain values.
@@ -123,7 +138,8 @@ int flop_geometry(const char *label, double *illumination, double *aspecular,
 
 /* ---- interpolants --------------------------------------------------------------- */
 
-enum flop_kind { FLOP_QUAD = 0, FLOP_LNGAMMA = 1 };
+enum flop_kind { FLOP_QUAD = 0, FLOP_LNGAMMA = 1, FLOP_PCHIP = 2 };
+#define FLOP_NKINDS 3
 enum flop_clamp { FLOP_CLAMP_HOLD = 0, FLOP_CLAMP_NONE = 1 };
 
 typedef struct flop_curve {
@@ -136,20 +152,34 @@ typedef struct flop_curve {
 	double rms[3];          /* residual RMS at the fit angles (0: exact) */
 	int nfit;
 	double fit[FLOP_MAX_ANGLES];   /* fit angles, ascending */
+	/* FLOP_PCHIP: the readings and the slopes dy/du at the fit angles */
+	double knot_y[3][FLOP_MAX_ANGLES], knot_d[3][FLOP_MAX_ANGLES];
 } flop_curve;
 
-/* "quad", "lngamma" */
+/* "quad", "lngamma", "pchip" */
 const char *flop_kind_name(enum flop_kind kind);
 int flop_kind_lookup(const char *name, enum flop_kind *kind, err_rec *e);
+/* A comma-separated list of interpolant names, each at most once, or
+ * "all" (every interpolant, in enum order). */
+int flop_kind_list(const char *text, enum flop_kind kinds[FLOP_NKINDS],
+	int *n, err_rec *e);
 /* The fit variable u of an aspecular angle: gamma or ln gamma. */
 double flop_variable(enum flop_kind kind, double gamma);
+
+/* Slopes d[i] of the shape-preserving cubic Hermite interpolant through
+ * (u[i], y[i]), n >= 2, u strictly ascending. */
+void flop_pchip_slopes(const double *u, const double *y, int n, double *d);
+/* Its value at u (held at the end values outside [u[0], u[n-1]]). */
+double flop_pchip_eval(const double *u, const double *y, const double *d,
+	int n, double x);
 
 /* Least-squares quadratic c0 + c1 u + c2 u^2 through n >= 3 points with at
  * least 3 distinct u (exact for 3).  ERR_INPUT otherwise. */
 int flop_polyfit(const double *u, const double *y, int n, double coef[3]);
 
 /* Fit sample s at the given aspecular angles (each a reading of s, > 0, at
- * least 3), or at all its readings with gamma > 0 when angles is NULL.
+ * least 3; 2 suffice for FLOP_PCHIP), or at all its readings with
+ * gamma > 0 when angles is NULL.
  * Errors name the sample's file:line. */
 int flop_fit(const flop_sample *s, enum flop_kind kind, enum flop_clamp clamp,
 	const double *angles, int nangles, flop_curve *c, err_rec *e);
@@ -169,6 +199,21 @@ typedef struct flop_holdout {
 
 void flop_holdout_eval(const flop_sample *s, const flop_curve *c,
 	flop_holdout *h);
+
+/* Leave-one-out hold-out errors: every positive reading of s strictly
+ * inside its positive range is left out in turn, the interpolant fitted on
+ * the other positive readings (by least squares for a quadratic when more
+ * than 3 remain) and the left-out reading predicted.  The ends are not
+ * held out: no interpolant extrapolates (they hold the end values).  n = 0
+ * when too few readings remain to fit (3 for a quadratic, 2 for
+ * FLOP_PCHIP). */
+void flop_holdout_loo(const flop_sample *s, enum flop_kind kind,
+	enum flop_clamp clamp, flop_holdout *h);
+
+/* Mean, 95th percentile (nearest rank: the ceil(0.95 n)-th smallest) and
+ * maximum of n values; all 0 for n = 0.  ERR_SYSTEM when out of memory. */
+int flop_stats(const double *x, int n, double *mean, double *p95,
+	double *max);
 
 /* ---- flop index ------------------------------------------------------------------ */
 
@@ -220,6 +265,10 @@ typedef struct flop_base {
 	lab_space space;
 	enum flop_norm norm;
 	double cmax;            /* the divisor C_max */
+	double scale;           /* factor on rho (1 unless energy needs less) */
+	double diffuse[3];      /* BRTDfunc front diffuse reals: pi times the
+	                           Lambertian part of the written BRDF (0 from
+	                           flop_base_init) */
 	double cmax_gamma;      /* angle of the largest channel value */
 	double clamped;         /* fraction of the range with a channel < 0 */
 	double rgb_min;         /* most negative channel (0 when in gamut) */
@@ -230,7 +279,8 @@ typedef struct flop_base {
 int flop_base_init(flop_base *b, const flop_curve *c, const lab_space *space,
 	enum flop_norm norm, err_rec *e);
 
-/* rho (1/sr) per channel at aspect angle gamma (degrees, >= 0). */
+/* rho (1/sr) per channel at aspect angle gamma (degrees, >= 0), times
+ * b->scale (1 from flop_base_init). */
 void flop_base_at(const flop_base *b, double gamma, double rho[3]);
 
 /* cos gamma = 2 (n.l)(n.v) - l.v for unit n, l (toward the light), v
@@ -243,12 +293,14 @@ void flop_base_eval(const flop_base *b, vec3 l, vec3 v, double rho[3]);
 
 /*
  * The real arguments of cal/flop.cal (BRTDfunc functions flop_r, flop_g,
- * flop_b), i.e. A10..A37 after BRTDfunc's nine diffuse coefficients:
- * interpolant (0 quad, 1 lngamma), range lo hi, coefficients of L*, a*, b*,
- * their hold angles (hi when not held), the CIELAB white, the adapted
- * XYZ -> RGB matrix by rows, and C_max.
+ * flop_b), i.e. A10 on after BRTDfunc's nine diffuse coefficients, in the
+ * layout documented there: interpolant, range, CIELAB white, XYZ -> RGB
+ * matrix, C_max, the base's scale, FLOP_CAL_COAT_SLOTS zeros for the
+ * coat (coat_cal_args), then the curve: 12 reals for a quadratic,
+ * 1 + 7 nfit for the monotone cubic.  Returns the number written.
  */
-#define FLOP_CAL_NARGS 28
-void flop_cal_args(const flop_base *b, double args[FLOP_CAL_NARGS]);
+#define FLOP_CAL_COAT_SLOTS 5
+#define FLOP_CAL_MAXARGS (17 + FLOP_CAL_COAT_SLOTS + 1 + 7 * FLOP_MAX_ANGLES)
+int flop_cal_args(const flop_base *b, double args[FLOP_CAL_MAXARGS]);
 
 #endif

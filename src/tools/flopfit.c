@@ -23,7 +23,9 @@ static const char *const prog = "flopfit";
 #define MAX_PATTERNS 64
 
 struct options {
-	int kinds[2];           /* which interpolants: quad, lngamma */
+	enum flop_kind kinds[FLOP_NKINDS];  /* which interpolants, in order */
+	int nkinds;
+	int kinds_given;        /* -f */
 	double angles[FLOP_MAX_ANGLES];
 	int nangles;            /* 0: every positive angle */
 	const char *white, *primaries;
@@ -59,18 +61,22 @@ struct result {
 	int fi_measured;
 	coat co;                /* when o->coat */
 	double coat_gloss;      /* the first surface's reading at 20° */
+	int loo;                /* hold-out by leaving one out */
 };
 
 static void
 usage(FILE *fp)
 {
 	fprintf(fp,
-"usage: %s [-f quad|lngamma|both] [-a angles|all] [-w white] [-p primaries]\n"
+"usage: %s [-f pchip,quad,lngamma|all] [-a angles|all] [-w white] [-p primaries]\n"
 "       [-n peak|white] [-c hold|none] [-s pattern] [-x pattern] [-z]\n"
 "       [-C mirror | -r alpha | -g20|-g60|-g85 gloss] [-i ior] [-t sum|through|bare]\n"
 "       [-H | -m | -curve step | -polar theta | -o file.rad [-M name]] [file ...]\n"
-"  -f  interpolant: quadratic in gamma, in ln gamma, or both (default both)\n"
-"  -a  fit angles, comma-separated (default 15,45,110), or all\n"
+"  -f  interpolants: monotone cubic in ln gamma (pchip), the paper's quadratic\n"
+"      in gamma (quad), quadratic in ln gamma (lngamma); comma-separated, or\n"
+"      all (default pchip,quad for reports, pchip for tables and materials)\n"
+"  -a  fit angles, comma-separated, or all (default: every positive angle,\n"
+"      hold-out by leaving one out)\n"
 "  -w  CIELAB white: %s (default d65/2)\n"
 "  -p  RGB primaries: srgb, radiance (default srgb)\n"
 "  -n  base-coat normalisation: peak or white (default peak)\n"
@@ -115,11 +121,11 @@ parse_options(int argc, char **argv, struct options *o, int *first_file)
 	int i;
 
 	memset(o, 0, sizeof *o);
-	o->kinds[0] = o->kinds[1] = 1;
-	o->angles[0] = 15;
-	o->angles[1] = 45;
-	o->angles[2] = 110;
-	o->nangles = 3;
+	/* reports compare the default with the paper's interpolant */
+	o->kinds[0] = FLOP_PCHIP;
+	o->kinds[1] = FLOP_QUAD;
+	o->nkinds = 2;
+	o->nangles = 0;
 	o->white = "d65/2";
 	o->primaries = "srgb";
 	o->norm = FLOP_NORM_PEAK;
@@ -138,8 +144,10 @@ parse_options(int argc, char **argv, struct options *o, int *first_file)
 			usage(stdout);
 			return -1;
 		} else if (strcmp(a, "-defaults") == 0) {
-			printf("-f %s -a ", o->kinds[0] && o->kinds[1] ? "both"
-				: o->kinds[0] ? "quad" : "lngamma");
+			printf("-f ");
+			for (int k = 0; k < o->nkinds; k++)
+				printf("%s%s", k ? "," : "", flop_kind_name(o->kinds[k]));
+			printf(" -a ");
 			if (o->nangles == 0)
 				printf("all");
 			for (int k = 0; k < o->nangles; k++)
@@ -212,25 +220,19 @@ parse_options(int argc, char **argv, struct options *o, int *first_file)
 				return tool_fail(prog, &e);
 			}
 		} else if (strcmp(a, "-f") == 0) {
-			enum flop_kind k;
-
-			if (strcmp(v, "both") == 0)
-				o->kinds[0] = o->kinds[1] = 1;
-			else if (flop_kind_lookup(v, &k, &e) != ERR_OK) {
+			if (flop_kind_list(v, o->kinds, &o->nkinds, &e) != ERR_OK) {
 				err_prefix(&e, "-f");
 				return tool_fail(prog, &e);
-			} else {
-				o->kinds[0] = k == FLOP_QUAD;
-				o->kinds[1] = k == FLOP_LNGAMMA;
 			}
+			o->kinds_given = 1;
 		} else if (strcmp(a, "-a") == 0) {
 			if (strcmp(v, "all") == 0)
 				o->nangles = 0;
 			else if (parse_real_list(v, "-a", -90, 180, o->angles,
 			    FLOP_MAX_ANGLES, &o->nangles, &e) != ERR_OK)
 				return tool_fail(prog, &e);
-			else if (o->nangles < 3) {
-				fprintf(stderr, "%s: -a: at least 3 angles are needed\n",
+			else if (o->nangles < 2) {
+				fprintf(stderr, "%s: -a: at least 2 angles are needed\n",
 					prog);
 				return 1;
 			}
@@ -296,6 +298,11 @@ parse_options(int argc, char **argv, struct options *o, int *first_file)
 		fprintf(stderr, "%s: -M names the material of -o\n", prog);
 		return 1;
 	}
+	/* a table or a material shows one interpolant: the default, or the
+	 * first one named */
+	if ((!o->kinds_given || o->output != NULL) &&
+	    (o->curve_step > 0 || o->polar || o->output != NULL))
+		o->nkinds = 1;
 	*first_file = i;
 	return 0;
 }
@@ -356,7 +363,12 @@ fit_one(const struct options *o, const lab_space *sp, const flop_sample *s,
 			err_prefix(&e, "-a");
 		return tool_fail(prog, &e);
 	}
-	flop_holdout_eval(s, &r->curve, &r->hold);
+	/* every positive angle fitted: leave one out; else the others */
+	r->loo = o->nangles == 0;
+	if (r->loo)
+		flop_holdout_loo(s, kind, o->clamp, &r->hold);
+	else
+		flop_holdout_eval(s, &r->curve, &r->hold);
 	if (flop_sample_index(s, &r->curve, &r->fi, &r->fi_measured, &e) != ERR_OK
 	    || flop_base_init(&r->base, &r->curve, sp, o->norm, &e) != ERR_OK ||
 	    (o->coat && coat_init(&r->co, &r->base, o->coat == 1 ? COAT_MIRROR
@@ -456,9 +468,11 @@ write_materials(const struct options *o, const struct result *r, int nr)
 		char name[FLOP_NAME_MAX];
 
 		material_name(o, x->s, name, sizeof name);
-		fprintf(af.fp, "%s# %s: sample '%s' (%s:%ld), quadratic in %s through ",
+		fprintf(af.fp, "%s# %s: sample '%s' (%s:%ld), %s through ",
 			i ? "\n" : "", prog, x->s->name, x->s->file, x->s->line,
-			x->curve.kind == FLOP_LNGAMMA ? "ln g" : "g");
+			x->curve.kind == FLOP_PCHIP ? "monotone cubic in ln g" :
+			x->curve.kind == FLOP_LNGAMMA ? "quadratic in ln g" :
+			"quadratic in g");
 		for (int j = 0; j < x->curve.nfit; j++)
 			fprintf(af.fp, "%s%g", j ? "," : "", x->curve.fit[j]);
 		fprintf(af.fp, "\n# base coat: %s primaries, %s white, %s "
@@ -535,7 +549,8 @@ print_tsv(const struct result *r, int nr)
 		printf("\t%c_c0\t%c_c1\t%c_c2", ch[k], ch[k], ch[k]);
 	for (k = 0; k < 3; k++)
 		printf("\t%c_hold", ch[k]);
-	printf("\tflop_index\tfi_from\tholdouts\tdE00_mean\tdE76_mean\tdE00_max");
+	printf("\tflop_index\tfi_from\tholdout_by\tholdouts\tdE00_mean\tdE76_mean"
+		"\tdE00_max");
 	for (j = 0; j < na; j++)
 		printf("\tdE00@%g\tdE76@%g", ang[j], ang[j]);
 	printf("\tcmax\tclamped\trgb_min\n");
@@ -546,15 +561,18 @@ print_tsv(const struct result *r, int nr)
 			x->s->illumination, flop_kind_name(x->curve.kind));
 		print_angles(&x->curve);
 		for (k = 0; k < 3; k++)
-			printf("\t%.12g\t%.12g\t%.12g", x->curve.coef[k][0],
-				x->curve.coef[k][1], x->curve.coef[k][2]);
+			if (x->curve.kind == FLOP_PCHIP)    /* no coefficients */
+				printf("\t-\t-\t-");
+			else
+				printf("\t%.12g\t%.12g\t%.12g", x->curve.coef[k][0],
+					x->curve.coef[k][1], x->curve.coef[k][2]);
 		for (k = 0; k < 3; k++)
 			if (x->curve.held[k])
 				printf("\t%.4f", x->curve.hold[k]);
 			else
 				printf("\t-");
-		printf("\t%.4f\t%s\t%d", x->fi, x->fi_measured ? "measured" : "fit",
-			x->hold.n);
+		printf("\t%.4f\t%s\t%s\t%d", x->fi, x->fi_measured ? "measured"
+			: "fit", x->loo ? "loo" : "rest", x->hold.n);
 		if (x->hold.n > 0)
 			printf("\t%.4f\t%.4f\t%.4f", x->hold.mean00, x->hold.mean76,
 				x->hold.max00);
@@ -573,34 +591,64 @@ print_tsv(const struct result *r, int nr)
 	}
 }
 
-static void
-print_summary(const struct result *r, int nr)
+/* Pooled hold-out errors of one interpolant at one angle (every angle
+ * when all is set): mean, p95 and maximum of both differences. */
+static int
+summary_row(const struct result *r, int nr, enum flop_kind kind, double angle,
+	int all)
+{
+	double *d00, *d76, st[6];
+	int i, k, n = 0, rc;
+
+	d00 = calloc((size_t)(nr + 1) * FLOP_MAX_ANGLES, sizeof *d00);
+	d76 = calloc((size_t)(nr + 1) * FLOP_MAX_ANGLES, sizeof *d76);
+	if (d00 == NULL || d76 == NULL) {
+		free(d00);
+		free(d76);
+		fprintf(stderr, "%s: out of memory\n", prog);
+		return 2;
+	}
+	for (i = 0; i < nr; i++)
+		for (k = 0; k < r[i].hold.n; k++)
+			if (r[i].curve.kind == kind &&
+			    (all || r[i].hold.angle[k] == angle)) {
+				d00[n] = r[i].hold.de00[k];
+				d76[n++] = r[i].hold.de76[k];
+			}
+	rc = flop_stats(d00, n, &st[0], &st[1], &st[2]) == ERR_OK &&
+		flop_stats(d76, n, &st[3], &st[4], &st[5]) == ERR_OK ? 0 : 2;
+	if (rc == 0 && n > 0) {
+		printf("%s\t", flop_kind_name(kind));
+		if (all)
+			printf("all");
+		else
+			printf("%g", angle);
+		printf("\t%d", n);
+		for (k = 0; k < 6; k++)
+			printf("\t%.4f", st[k]);
+		printf("\n");
+	} else if (rc != 0)
+		fprintf(stderr, "%s: out of memory\n", prog);
+	free(d00);
+	free(d76);
+	return rc;
+}
+
+static int
+print_summary(const struct options *o, const struct result *r, int nr)
 {
 	double ang[FLOP_MAX_ANGLES];
-	int na = holdout_angles(r, nr, ang), kind, j, i, k;
+	int na = holdout_angles(r, nr, ang), kind, j, rc = 0;
 
-	printf("fit\tangle\tsamples\tdE00_mean\tdE76_mean\tdE00_max\n");
-	for (kind = 0; kind < 2; kind++)
-		for (j = 0; j < na; j++) {
-			double s00 = 0, s76 = 0, mx = 0;
-			int n = 0;
-
-			for (i = 0; i < nr; i++) {
-				if ((int)r[i].curve.kind != kind)
-					continue;
-				for (k = 0; k < r[i].hold.n; k++)
-					if (r[i].hold.angle[k] == ang[j]) {
-						s00 += r[i].hold.de00[k];
-						s76 += r[i].hold.de76[k];
-						mx = fmax(mx, r[i].hold.de00[k]);
-						n++;
-					}
-			}
-			if (n > 0)
-				printf("%s\t%g\t%d\t%.4f\t%.4f\t%.4f\n",
-					flop_kind_name((enum flop_kind)kind), ang[j], n,
-					s00 / n, s76 / n, mx);
-		}
+	printf("fit\tangle\tn\tdE00_mean\tdE00_p95\tdE00_max\tdE76_mean"
+		"\tdE76_p95\tdE76_max\n");
+	for (kind = 0; kind < o->nkinds && rc == 0; kind++) {
+		for (j = 0; j < na && rc == 0; j++)
+			rc = summary_row(r, nr, o->kinds[kind], ang[j], 0);
+		if (rc == 0)
+			rc = summary_row(r, nr, o->kinds[kind], 0, 1);
+	}
+	return rc;
 }
 
 static void
@@ -625,11 +673,18 @@ print_human(const struct options *o, const struct result *r, int nr)
 				"measured at 15/45/110" : "from the fit: a reading at "
 				"15, 45 or 110 is missing");
 		}
-		printf("  %s, fitted at ", c->kind == FLOP_LNGAMMA
-			? "quadratic in u = ln g" : "quadratic in g");
+		printf("  %s, fitted at ", c->kind == FLOP_PCHIP ? "monotone cubic "
+			"in u = ln g (pchip)" : c->kind == FLOP_LNGAMMA ?
+			"quadratic in u = ln g" : "quadratic in g (the paper's)");
 		print_angles(c);
 		printf(" (g in degrees)\n");
-		for (k = 0; k < 3; k++) {
+		for (k = 0; k < 3 && c->kind == FLOP_PCHIP; k++) {
+			printf("    %s through the readings, slopes d%s/du", ch[k], ch[k]);
+			for (j = 0; j < c->nfit; j++)
+				printf(" %.4g", c->knot_d[k][j]);
+			printf("\n");
+		}
+		for (k = 0; k < 3 && c->kind != FLOP_PCHIP; k++) {
 			printf("    %s = %.6g %+.6g %s %+.6g %s^2", ch[k], c->coef[k][0],
 				c->coef[k][1], u, c->coef[k][2], u);
 			if (c->held[k])
@@ -639,7 +694,7 @@ print_human(const struct options *o, const struct result *r, int nr)
 			printf("\n");
 		}
 		if (x->hold.n > 0) {
-			printf("    hold-out dE00:");
+			printf("    hold-out dE00%s:", x->loo ? " (leave one out)" : "");
 			for (j = 0; j < x->hold.n; j++)
 				printf(" %g: %.2f", x->hold.angle[j], x->hold.de00[j]);
 			printf("; mean %.2f (dE*ab mean %.2f)\n", x->hold.mean00,
@@ -722,15 +777,12 @@ main(int argc, char **argv)
 		flop_set_free(&set);
 		return 1;
 	}
-	res = calloc((size_t)chosen.n * 2, sizeof *res);
+	res = calloc((size_t)chosen.n * FLOP_NKINDS, sizeof *res);
 	if (res == NULL) {
 		fprintf(stderr, "%s: out of memory\n", prog);
 		flop_set_free(&set);
 		return 2;
 	}
-	/* one material per sample: the ln g fit unless -f quad */
-	if (o.output != NULL && o.kinds[0] && o.kinds[1])
-		o.kinds[0] = 0;
 	if (o.output != NULL && o.mat_name != NULL && chosen.n > 1) {
 		fprintf(stderr, "%s: -M: %d samples, one material name\n", prog,
 			chosen.n);
@@ -739,17 +791,15 @@ main(int argc, char **argv)
 	if (rc == 0 && o.coat)
 		rc = resolve_coat(&o, &coat_gloss);
 	for (i = 0; i < chosen.n && rc == 0; i++)
-		for (kind = 0; kind < 2 && rc == 0; kind++)
-			if (o.kinds[kind]) {
-				res[nr].coat_gloss = coat_gloss;
-				rc = fit_one(&o, &sp, &chosen.s[i], (enum flop_kind)kind,
-					&res[nr++]);
-			}
+		for (kind = 0; kind < o.nkinds && rc == 0; kind++) {
+			res[nr].coat_gloss = coat_gloss;
+			rc = fit_one(&o, &sp, &chosen.s[i], o.kinds[kind], &res[nr++]);
+		}
 	if (rc == 0 && o.output != NULL) {
 		rc = write_materials(&o, res, nr);
 	} else if (rc == 0) {
 		if (o.summary)
-			print_summary(res, nr);
+			rc = print_summary(&o, res, nr);
 		else if (o.curve_step > 0)
 			print_curves(&o, res, nr);
 		else if (o.polar)

@@ -27,10 +27,12 @@ col() {  # file sample fit name
 }
 
 # ---- the paint data: hold-out means of standards.md section 5 -------------
-# (over the 16 effect paints; the plain polynomials, -c none)
-flopfit -m -c none -x white-paint "$paints" >"$tmp/m.tsv" || fail "flopfit -m"
+# (fitted at 15/45/110, over the 16 effect paints; the plain polynomials,
+# -c none)
+flopfit -m -c none -a 15,45,110 -f quad,lngamma -x white-paint "$paints" \
+	>"$tmp/m.tsv" || fail "flopfit -m"
 mean() {  # fit angle
-	awk -F '\t' -v f="$1" -v a="$2" '$1 == f && $2 == a { print $5 }' "$tmp/m.tsv"
+	awk -F '\t' -v f="$1" -v a="$2" '$1 == f && $2 == a { print $7 }' "$tmp/m.tsv"
 }
 near "$(mean quad 25)" 5.7 0.05 "quad dE*ab at 25"
 near "$(mean quad 75)" 10.2 0.05 "quad dE*ab at 75"
@@ -38,6 +40,19 @@ near "$(mean lngamma 25)" 1.8 0.05 "lngamma dE*ab at 25"
 near "$(mean lngamma 75)" 1.1 0.05 "lngamma dE*ab at 75"
 n=$(awk -F '\t' '$1 == "quad" && $2 == 25 { print $3 }' "$tmp/m.tsv")
 [ "$n" = 16 ] || fail "-x white-paint left $n samples"
+[ "$(awk -F '\t' '$1 == "lngamma" && $2 == "all" { print $3 }' "$tmp/m.tsv")" = 32 ] ||
+	fail "-m pools 16 paints x 2 angles"
+# the defaults: pchip and the paper's quadratic at every positive angle,
+# scored by leaving one out; the figures of tests/data/paints/README.md
+flopfit -m "$paints" >"$tmp/md.tsv" || fail "flopfit -m (defaults)"
+[ "$(head -n 1 "$tmp/md.tsv")" = "$(printf 'fit\tangle\tn\tdE00_mean\tdE00_p95\tdE00_max\tdE76_mean\tdE76_p95\tdE76_max')" ] ||
+	fail "-m header"
+near "$(awk -F '\t' '$1 == "pchip" && $2 == "all" { print $4 }' "$tmp/md.tsv")" \
+	1.0503 1e-4 "default pchip mean dE00"
+near "$(awk -F '\t' '$1 == "quad" && $2 == "all" { print $4 }' "$tmp/md.tsv")" \
+	5.4139 1e-4 "default quad mean dE00"
+[ "$(awk -F '\t' '$1 == "pchip" && $2 == "all" { print $3 }' "$tmp/md.tsv")" = 51 ] ||
+	fail "leave one out: 17 paints x 25, 45, 75"
 
 # ---- the full table ----------------------------------------------------------
 flopfit "$paints" >"$tmp/all.tsv" 2>"$tmp/err" || fail "flopfit on the paints"
@@ -45,6 +60,8 @@ flopfit "$paints" >"$tmp/all.tsv" 2>"$tmp/err" || fail "flopfit on the paints"
 [ "$(head -n 1 "$tmp/all.tsv" | cut -f 1,4)" = "$(printf 'sample\tfit')" ] ||
 	fail "header line"
 [ "$(wc -l <"$tmp/all.tsv")" -eq 35 ] || fail "17 paints x 2 fits + header"
+[ "$(awk -F '\t' 'NR > 1 { print $4 }' "$tmp/all.tsv" | sort -u | tr '\n' ' ')" = \
+	"pchip quad " ] || fail "default fits: pchip and quad"
 # all rows have as many fields as the header
 awk -F '\t' 'NR == 1 { n = NF } NF != n { exit 1 }' "$tmp/all.tsv" ||
 	fail "ragged table"
@@ -54,15 +71,20 @@ near "$(col "$tmp/all.tsv" silver-metallic-paint quad flop_index)" 18.3150 1e-4 
 	"silver flop index"
 [ "$(col "$tmp/all.tsv" silver-metallic-paint quad fi_from)" = measured ] ||
 	fail "flop index from the readings"
-# -15 is read but not scored: two hold-outs, 25 and 75
-[ "$(col "$tmp/all.tsv" pearl-paint lngamma holdouts)" = 2 ] || fail "hold-out count"
+# -15 is read but not scored: leave one out holds out 25, 45 and 75
+[ "$(col "$tmp/all.tsv" pearl-paint pchip holdouts)" = 3 ] || fail "hold-out count"
+[ "$(col "$tmp/all.tsv" pearl-paint pchip holdout_by)" = loo ] || fail "holdout_by"
 grep -q 'dE00@-15' "$tmp/all.tsv" && fail "-15 scored as a hold-out"
+# the paper's fit at 15/45/110 scores the rest, 25 and 75
+flopfit -a 15,45,110 -f quad,lngamma "$paints" >"$tmp/q3.tsv" || fail "-a 15,45,110"
+[ "$(col "$tmp/q3.tsv" pearl-paint lngamma holdouts)" = 2 ] || fail "-a hold-out count"
+[ "$(col "$tmp/q3.tsv" pearl-paint lngamma holdout_by)" = rest ] || fail "-a holdout_by"
 # the fit passes through its angles: c0 + c1 g + c2 g^2 at 45 = L*45 = 40.91
 l45=$(awk -F '\t' '$1 == "silver-metallic-paint" && $4 == "quad" {
-	printf "%.6f", $6 + 45 * $7 + 45 * 45 * $8 }' "$tmp/all.tsv")
+	printf "%.6f", $6 + 45 * $7 + 45 * 45 * $8 }' "$tmp/q3.tsv")
 near "$l45" 40.91 1e-6 "quad through L*45"
 l110=$(awk -F '\t' '$1 == "silver-metallic-paint" && $4 == "lngamma" {
-	u = log(110); printf "%.6f", $6 + u * $7 + u * u * $8 }' "$tmp/all.tsv")
+	u = log(110); printf "%.6f", $6 + u * $7 + u * u * $8 }' "$tmp/q3.tsv")
 near "$l110" 8.72 1e-6 "lngamma through L*110"
 
 # ---- a synthetic paint: L* = 100 - 2 g + 0.0125 g^2 (minimum at 80) --------
@@ -76,8 +98,9 @@ near "$(col "$tmp/syn.tsv" syn quad L_c1)" -2 1e-9 "synthetic c1"
 near "$(col "$tmp/syn.tsv" syn quad L_c2)" 0.0125 1e-11 "synthetic c2"
 near "$(col "$tmp/syn.tsv" syn quad L_hold)" 80 1e-6 "hold at -c1/(2 c2)"
 [ "$(col "$tmp/syn.tsv" syn quad a_hold)" = - ] || fail "a* is not held"
-[ "$(col "$tmp/syn.tsv" syn quad holdouts)" = 0 ] || fail "-a all leaves no hold-out"
-[ "$(col "$tmp/syn.tsv" syn quad dE00_mean)" = - ] || fail "no mean without hold-outs"
+[ "$(col "$tmp/syn.tsv" syn quad holdouts)" = 3 ] || fail "-a all: leave one out"
+# the data are one quadratic: any four of them give it back
+near "$(col "$tmp/syn.tsv" syn quad dE76_mean)" 0 1e-6 "quadratic data, quadratic fit"
 # flop index from the fit (no reading at 110 here? there is: measured)
 [ "$(col "$tmp/syn.tsv" syn quad fi_from)" = measured ] || fail "synthetic fi_from"
 # a perfect diffuser: in gamut, peak 1
@@ -85,6 +108,9 @@ printf 'w 15 100 0 0\nw 45 100 0 0\nw 110 100 0 0\n' >"$tmp/white.txt"
 flopfit -f lngamma "$tmp/white.txt" >"$tmp/white.tsv" || fail "white diffuser"
 near "$(col "$tmp/white.tsv" w lngamma cmax)" 1 1e-6 "white C_max"
 near "$(col "$tmp/white.tsv" w lngamma flop_index)" 0 0 "white flop index"
+# three positive angles: two left, too few for a quadratic to hold one out
+[ "$(col "$tmp/white.tsv" w lngamma holdouts)" = 0 ] || fail "no hold-out left"
+[ "$(col "$tmp/white.tsv" w lngamma dE00_mean)" = - ] || fail "no mean without hold-outs"
 # out of the sRGB gamut: clamped everywhere
 printf 'g 15 60 -100 60\ng 45 60 -100 60\ng 110 60 -100 60\n' >"$tmp/green.txt"
 flopfit -f quad "$tmp/green.txt" >"$tmp/green.tsv" || fail "green"
@@ -110,7 +136,7 @@ cmp -s "$tmp/o1" "$tmp/o3" || fail "wide layout differs from the long one"
 # human-readable output names the sample and the hold-out errors
 flopfit -H -s pearl-paint "$paints" >"$tmp/h.txt" || fail "-H"
 grep -q '^pearl-paint (' "$tmp/h.txt" || fail "-H sample line"
-grep -q 'hold-out dE00: 25: ' "$tmp/h.txt" || fail "-H hold-out line"
+grep -q 'hold-out dE00 (leave one out): 25: ' "$tmp/h.txt" || fail "-H hold-out line"
 # out-of-plane columns: refused, or skipped with -z and a warning
 printf 'x,45as15,1,2,3\nx,45as25az90,4,5,6\nx,45as45,7,8,9\nx,45as110,10,11,12\n' \
 	>"$tmp/az.csv"
@@ -124,7 +150,7 @@ printf 'r 15as-45 40 30 20\nr 15as15 41 31 21\nr 15as45 42 32 22\nr 15as80 43 33
 	= 15 ] || fail "15 degree illumination"
 # usage and defaults
 flopfit -h | grep -q '^usage: flopfit' || fail "-h"
-flopfit -defaults | grep -q -- '-a 15,45,110' || fail "-defaults"
+flopfit -defaults | grep -q -- '-f pchip,quad -a all' || fail "-defaults"
 
 # ---- tables for plotting: -curve and -polar -------------------------------------
 flopfit -curve 5 -s pearl-paint "$paints" >"$tmp/curve.tsv" || fail "-curve"
@@ -133,13 +159,31 @@ flopfit -curve 5 -s pearl-paint "$paints" >"$tmp/curve.tsv" || fail "-curve"
 # six readings, and per fit 15, 20, .., 110 (20 rows)
 [ "$(awk -F '\t' '$2 == "reading"' "$tmp/curve.tsv" | wc -l)" -eq 6 ] ||
 	fail "-curve readings"
-[ "$(awk -F '\t' '$2 == "lngamma"' "$tmp/curve.tsv" | wc -l)" -eq 20 ] ||
-	fail "-curve lngamma rows"
-# both curves pass through the fitted readings (pearl L* at 45 = 54.88)
-for f in quad lngamma; do
-	near "$(awk -F '\t' -v f=$f '$2 == f && $3 == 45 { print $4 }' "$tmp/curve.tsv")" \
+[ "$(awk -F '\t' '$2 == "pchip"' "$tmp/curve.tsv" | wc -l)" -eq 20 ] ||
+	fail "-curve pchip rows"
+[ "$(awk -F '\t' 'NR > 1 && $2 != "reading" && $2 != "pchip"' "$tmp/curve.tsv" |
+	wc -l)" -eq 0 ] || fail "-curve shows the default only"
+# every curve passes through the fitted readings (pearl L* at 45 = 54.88)
+flopfit -curve 5 -f all -a 15,45,110 -s pearl-paint "$paints" >"$tmp/c3.tsv" ||
+	fail "-curve -f all"
+for f in pchip quad lngamma; do
+	near "$(awk -F '\t' -v f=$f '$2 == f && $3 == 45 { print $4 }' "$tmp/c3.tsv")" \
 		54.88 1e-6 "-curve $f through L*45"
 done
+# the default curve keeps every fitted reading of every paint (L*, a*, b*
+# within 0.01); green's L* 17.04 at 110 among them, which the paper's hold
+# moves to 7.07
+flopfit -curve 5 "$paints" | awk -F '\t' '
+	$2 == "reading" && $3 > 0 { r[$1, $3] = $4 " " $5 " " $6 }
+	$2 == "pchip" { c[$1, $3] = $4 " " $5 " " $6 }
+	END { for (k in r) { split(r[k], a, " "); split(c[k], b, " "); n++
+		for (i = 1; i <= 3; i++) { d = a[i] - b[i]; if (d < 0) d = -d
+			if (!(k in c) || d > 0.01) bad++ } }
+		exit !(n == 85 && bad == 0) }' || fail "default curves through every reading"
+near "$(flopfit -curve 5 -s green-metallic-paint "$paints" |
+	awk -F '\t' '$2 == "pchip" && $3 == 110 { print $4 }')" 17.04 0.01 "green L*110"
+near "$(flopfit -curve 5 -f quad -a 15,45,110 -s green-metallic-paint "$paints" |
+	awk -F '\t' '$2 == "quad" && $3 == 110 { print $4 }')" 7.07 0.01 "the paper's hold at 110"
 # a mirror coat of the standard's index: at the specular view the mirror
 # column is the standard's Fresnel reflectance at 45 degrees (0.059708)
 flopfit -f lngamma -s pearl-paint -C mirror -i 1.567 -polar 45 "$paints" \
@@ -175,16 +219,17 @@ grep -q '^10 coat_mirror coat_mirror coat_mirror 0 0 0 coat_r coat_g coat_b flop
 	"$tmp/silver.rad" || fail "-o strings"
 grep -q 'alpha 0.00868.*20 deg gloss 60.00' "$tmp/silver.rad" ||
 	fail "-o gloss comment: $(grep alpha "$tmp/silver.rad")"
-# 42 reals: count the words after the "42"
-n=$(awk '/^42 / { on = 1 } on { for (i = 1; i <= NF; i++) c++ } END { print c - 1 }' \
+# 67 reals (9 diffuse, 23 fixed, 35 for the cubic through 5 angles):
+# count the words after the "67"
+n=$(awk '/^67 / { on = 1 } on { for (i = 1; i <= NF; i++) c++ } END { print c - 1 }' \
 	"$tmp/silver.rad")
-[ "$n" -eq 42 ] || fail "-o real count $n"
+[ "$n" -eq 67 ] || fail "-o real count $n"
 absent "-o left a temporary file" "$tmp"/silver.rad.*
 # without a coat: the base-coat functions and 37 reals
 flopfit -s silver-metallic-paint -o - "$paints" >"$tmp/base.rad" || fail "-o -"
 grep -q '^10 0 0 0 0 0 0 flop_r flop_g flop_b flop.cal$' "$tmp/base.rad" ||
 	fail "-o base coat"
-grep -q '^37 ' "$tmp/base.rad" || fail "-o base reals"
+grep -q '^67 ' "$tmp/base.rad" || fail "-o base reals"
 # every paint, one material each
 flopfit -C mirror -o "$tmp/all.rad" "$paints" || fail "-o all"
 [ "$(grep -c '^void BRTDfunc' "$tmp/all.rad")" -eq 17 ] || fail "-o 17 materials"
@@ -249,8 +294,11 @@ bad mixedwide.csv "1: mixed illumination within one sample" \
 bad az.txt "2: out-of-plane geometry '45as25az90' is not supported" \
 	'p 45as15 1 2 3\np 45as25az90 4 5 6\n'
 bad fields.csv "2: expected 6 fields, found 5" 'p,45,15,90,1,2\np,45,45,50,3\n'
-bad noangle.csv "1: sample 'p' has no reading at aspecular angle 110" \
-	'p,45,15,90,1,2\np,45,45,50,3,4\np,45,75,20,5,6\n'
+printf 'p,45,15,90,1,2\np,45,45,50,3,4\np,45,75,20,5,6\n' >"$tmp/noangle.csv"
+flopfit "$tmp/noangle.csv" >/dev/null || fail "no 110 reading: the default fits"
+(cd "$tmp" && flopfit -a 15,45,110 noangle.csv >"$tmp/out" 2>"$tmp/err")
+[ $? -eq 1 ] && [ ! -s "$tmp/out" ] && grep -qF "flopfit: noangle.csv:1: sample 'p' has no reading at aspecular angle 110" \
+	"$tmp/err" || fail "-a 15,45,110 without a 110 reading: '$(cat "$tmp/err")'"
 bad horizon.csv "1: aspecular angle 140 puts the detector below the horizon" \
 	'p,45,140,90,1,2\n'
 # usage errors and system errors

@@ -130,6 +130,10 @@ test_instrument_geometry(void **state)
 				assert_close(coat_instrument_aspect(&c, gt), g, 1e-9, 0);
 				coat_ss_eval(&c, l, v, rho);
 				flop_base_at(&b, g, want);
+				/* sum: the readings attenuated by the coat both ways */
+				for (k = 0; k < 3 && forms[f] == COAT_SS_SUM; k++)
+					want[k] *= (1 - num_fresnel_dielectric(1.5, l.z)) *
+						(1 - num_fresnel_dielectric(1.5, v.z));
 				for (k = 0; k < 3; k++)
 					assert_close(rho[k], want[k], 1e-15, 1e-9);
 				checked++;

@@ -827,6 +827,301 @@ test_base_gamut_clamp(void **state)
 	assert_close(b.rgb_min, 0, 0, 0);
 }
 
+
+/* ---- the default interpolant: shape-preserving cubic in ln gamma ------------- */
+
+/* Closed forms: a straight line in u is reproduced exactly (every slope is
+ * the line's); with equal spacing an interior slope is the harmonic mean
+ * of its neighbouring secants, 0 at a turn; the curve is C1 at the knots
+ * (one-sided difference quotients agree with the slope). */
+static void
+test_pchip_closed_forms(void **state)
+{
+	const double u[5] = { 0, 1, 2, 3, 4 }, line[5] = { 3, 1, -1, -3, -5 };
+	const double y[5] = { 10, 6, 4, 5, 5 };
+	double d[5], x;
+	int i;
+
+	(void)state;
+	flop_pchip_slopes(u, line, 5, d);
+	for (i = 0; i < 5; i++)
+		assert_close(d[i], -2, 1e-15, 0);
+	for (x = -1; x <= 5; x += 0.013)
+		assert_close(flop_pchip_eval(u, line, d, 5, x),
+			x < 0 ? 3 : x > 4 ? -5 : 3 - 2 * x, 1e-13, 0);
+	flop_pchip_slopes(u, y, 5, d);
+	assert_close(d[1], 2 / (1 / -4.0 + 1 / -2.0), 1e-15, 0);
+	assert_close(d[2], 0, 0, 0);        /* 6 -> 4 -> 5 turns */
+	assert_close(d[3], 0, 0, 0);        /* 4 -> 5 -> 5 is flat after */
+	/* three-point end slope ((2 h0 + h1) del0 - h0 del1) / (h0 + h1) */
+	assert_close(d[0], (3 * -4.0 - -2.0) / 2, 1e-15, 0);
+	for (i = 0; i < 5; i++) {
+		double h = 1e-6;
+
+		assert_close(flop_pchip_eval(u, y, d, 5, u[i]), y[i], 1e-15, 0);
+		if (i > 0)
+			assert_close((y[i] - flop_pchip_eval(u, y, d, 5, u[i] - h)) / h,
+				d[i], 1e-4, 0);
+		if (i < 4)
+			assert_close((flop_pchip_eval(u, y, d, 5, u[i] + h) - y[i]) / h,
+				d[i], 1e-4, 0);
+	}
+	/* no overshoot: each segment stays between its end values */
+	for (x = 0; x <= 4; x += 0.001) {
+		int k = x >= 4 ? 3 : (int)x;
+		double v = flop_pchip_eval(u, y, d, 5, x);
+
+		assert_true(v >= fmin(y[k], y[k + 1]) - 1e-12 &&
+			v <= fmax(y[k], y[k + 1]) + 1e-12);
+	}
+}
+
+/*
+ * The default fit (pchip at every positive angle) keeps its promises on
+ * every shipped paint: it passes through every fitted reading (the
+ * green-metallic-paint's L* 17.04 at 110 included, which the paper's hold
+ * moves to 7.07), and between neighbouring readings it stays between them.
+ */
+static void
+test_default_exact_on_paints(void **state)
+{
+	flop_set set;
+	err_rec e;
+	int i, j, k, checked = 0;
+
+	(void)state;
+	read_paints(&set);
+	for (i = 0; i < set.n; i++) {
+		const flop_sample *s = &set.s[i];
+		flop_curve c, q;
+		double lab[3], g;
+
+		assert_int_equal(flop_fit(s, FLOP_PCHIP, FLOP_CLAMP_HOLD, NULL, 0, &c,
+			&e), ERR_OK);
+		assert_int_equal(c.nfit, 5);
+		for (j = 0; j < s->n; j++) {
+			if (!(s->r[j].aspecular > 0))
+				continue;
+			flop_eval(&c, s->r[j].aspecular, lab);
+			for (k = 0; k < 3; k++)
+				assert_close(lab[k], s->r[j].lab[k], 1e-9, 0);
+			checked++;
+		}
+		for (j = 0; j + 1 < c.nfit; j++)
+			for (g = c.fit[j]; g <= c.fit[j + 1]; g += 0.05) {
+				flop_eval(&c, g, lab);
+				for (k = 0; k < 3; k++)
+					assert_true(lab[k] >= fmin(c.knot_y[k][j],
+						c.knot_y[k][j + 1]) - 1e-9 && lab[k] <=
+						fmax(c.knot_y[k][j], c.knot_y[k][j + 1]) + 1e-9);
+			}
+		if (strcmp(s->name, "green-metallic-paint") == 0) {
+			flop_eval(&c, 110, lab);
+			assert_close(lab[0], 17.04, 1e-9, 0);
+			/* the paper's hold: 7.07 */
+			assert_int_equal(flop_fit(s, FLOP_QUAD, FLOP_CLAMP_HOLD,
+				(const double[]){ 15, 45, 110 }, 3, &q, &e), ERR_OK);
+			flop_eval(&q, 110, lab);
+			assert_close(lab[0], 7.07, 0.005, 0);
+		}
+	}
+	assert_int_equal(checked, 17 * 5);
+	flop_set_free(&set);
+}
+
+/* A 15 degree illumination set (positive angles 15, 45, 80, no 110): the
+ * default fit works; leave one out scores 45 by the line in ln gamma
+ * through 15 and 80, which the quadratics cannot fit. */
+static void
+test_default_fifteen_degree_set(void **state)
+{
+	const char *text = "s,15,-45,120,1,2\ns,15,-30,110,1,2\ns,15,-15,100,1,2\n"
+		"s,15,15,80,1,2\ns,15,45,40,1,3\ns,15,80,20,1,4\n";
+	flop_set set;
+	flop_curve c;
+	flop_holdout h;
+	err_rec e;
+	double lab[3], want;
+
+	(void)state;
+	err_clear(&e);
+	flop_set_init(&set);
+	assert_int_equal(read_text(text, 0, &set, &e), ERR_OK);
+	assert_int_equal(flop_fit(&set.s[0], FLOP_PCHIP, FLOP_CLAMP_HOLD, NULL, 0,
+		&c, &e), ERR_OK);
+	assert_int_equal(c.nfit, 3);
+	flop_eval(&c, 80, lab);
+	assert_close(lab[0], 20, 1e-12, 0);
+	flop_holdout_loo(&set.s[0], FLOP_PCHIP, FLOP_CLAMP_HOLD, &h);
+	assert_int_equal(h.n, 1);
+	assert_close(h.angle[0], 45, 0, 0);
+	want = 80 + (20 - 80) * log(45 / 15.0) / log(80 / 15.0);
+	assert_close(h.de76[0], sqrt(num_sq(want - 40) + num_sq(3 - (2 +
+		2 * log(3.0) / log(80 / 15.0)))), 1e-9, 0);
+	flop_holdout_loo(&set.s[0], FLOP_QUAD, FLOP_CLAMP_HOLD, &h);
+	assert_int_equal(h.n, 0);
+	flop_set_free(&set);
+}
+
+/* ---- the default interpolant against the paper's, by hold-out ---------------- */
+
+/* xorshift64*: a fixed sequence, so the synthetic sets are the same on
+ * every run */
+static double
+rng_uniform(unsigned long long *x)
+{
+	*x ^= *x >> 12;
+	*x ^= *x << 25;
+	*x ^= *x >> 27;
+	return (double)((*x * 2685821657736338717ULL) >> 11) / 9007199254740992.0;
+}
+
+static double
+rng_gauss(unsigned long long *x)
+{
+	double u = rng_uniform(x), v = rng_uniform(x);
+
+	return sqrt(-2 * log(u + 1e-300)) * cos(2 * NUM_PI * v);
+}
+
+/*
+ * An instrument-like set: the reflectance factor of each sRGB channel is
+ * a diffuse floor plus a flake lobe falling with the aspecular angle,
+ * R_k = d_k + s_k exp(-(g/w)^p) (1 + c cos(g/50 + phi_k)) (the cosine
+ * shifts the hue with angle as an interference pigment does), read at the
+ * BYK angles 15 25 45 75 110 and rounded to 0.01 after instrument noise of
+ * 0.1 (L*) and 0.08 (a*, b*) standard deviation.
+ */
+static void
+synthetic_paint(unsigned long long *rng, const lab_space *sp, flop_sample *s)
+{
+	static const double at[5] = { 15, 25, 45, 75, 110 };
+	double d[3], sc[3], phi[3], w, p, c, base;
+	int i, k;
+
+	memset(s, 0, sizeof *s);
+	strcpy(s->name, "syn");
+	strcpy(s->file, "synthetic");
+	s->illumination = 45;
+	w = 8 + 35 * rng_uniform(rng);
+	p = 0.8 + 1.2 * rng_uniform(rng);
+	c = rng_uniform(rng) < 0.3 ? 0.4 * rng_uniform(rng) : 0;
+	base = 0.01 + 0.25 * rng_uniform(rng);
+	for (k = 0; k < 3; k++) {
+		d[k] = base * (0.3 + 0.7 * rng_uniform(rng));
+		sc[k] = 0.3 + 1.4 * rng_uniform(rng);
+		phi[k] = 2 * NUM_PI * rng_uniform(rng);
+	}
+	s->n = 5;
+	for (i = 0; i < 5; i++) {
+		double rgb[3];
+
+		for (k = 0; k < 3; k++)
+			rgb[k] = d[k] + sc[k] * exp(-pow(at[i] / w, p)) *
+				(1 + c * cos(at[i] / 50 + phi[k]));
+		s->r[i].aspecular = at[i];
+		lab_from_rgb(sp, rgb, s->r[i].lab);
+		for (k = 0; k < 3; k++)
+			s->r[i].lab[k] = round(100 * (s->r[i].lab[k] +
+				(k == 0 ? 0.1 : 0.08) * rng_gauss(rng))) / 100;
+	}
+}
+
+/* Hold-out errors of one interpolant over a set of samples, pooled. */
+struct pool {
+	double de00[4096], de76[4096];
+	int n;
+};
+
+static void
+pool_add(struct pool *p, const flop_holdout *h)
+{
+	int j;
+
+	for (j = 0; j < h->n && p->n < 4096; j++, p->n++) {
+		p->de00[p->n] = h->de00[j];
+		p->de76[p->n] = h->de76[j];
+	}
+}
+
+static void
+pool_stats(const struct pool *p, double st[6])
+{
+	assert_int_equal(flop_stats(p->de00, p->n, &st[0], &st[1], &st[2]),
+		ERR_OK);
+	assert_int_equal(flop_stats(p->de76, p->n, &st[3], &st[4], &st[5]),
+		ERR_OK);
+}
+
+/*
+ * Both hold-out schemes, on the shipped paints and on 300 synthetic sets:
+ * fitted at 15/45/110 predicting 25 and 75 (the paper's angles), and leave
+ * one out over the interior positive angles (fitted on the other four).
+ * The default (pchip) must have lower mean, p95 and maximum Delta E00
+ * than the paper's quadratic with its hold under both schemes, on both
+ * data.  The figures are printed.
+ */
+static void
+test_holdout_default_beats_paper(void **state)
+{
+	static const double fit3[3] = { 15, 45, 110 };
+	static const enum flop_kind kinds[3] = { FLOP_PCHIP, FLOP_QUAD,
+		FLOP_LNGAMMA };
+	static struct pool pools[2][2][3];      /* data, scheme, kind */
+	unsigned long long rng = 0x9e3779b97f4a7c15ULL;
+	lab_space sp;
+	flop_set set;
+	err_rec e;
+	int d, i, k, sc, n;
+
+	(void)state;
+	err_clear(&e);
+	memset(pools, 0, sizeof pools);
+	assert_int_equal(lab_space_init(&sp, "d65/10", "srgb", &e), ERR_OK);
+	read_paints(&set);
+	for (d = 0; d < 2; d++) {
+		n = d == 0 ? set.n : 300;
+		for (i = 0; i < n; i++) {
+			flop_sample syn;
+			const flop_sample *s = &syn;
+
+			if (d == 0)
+				s = &set.s[i];
+			else
+				synthetic_paint(&rng, &sp, &syn);
+			for (k = 0; k < 3; k++) {
+				flop_curve c;
+				flop_holdout h;
+
+				assert_int_equal(flop_fit(s, kinds[k], FLOP_CLAMP_HOLD, fit3,
+					3, &c, &e), ERR_OK);
+				flop_holdout_eval(s, &c, &h);
+				assert_int_equal(h.n, 2);
+				pool_add(&pools[d][0][k], &h);
+				flop_holdout_loo(s, kinds[k], FLOP_CLAMP_HOLD, &h);
+				assert_int_equal(h.n, 3);
+				pool_add(&pools[d][1][k], &h);
+			}
+		}
+	}
+	for (d = 0; d < 2; d++)
+		for (sc = 0; sc < 2; sc++) {
+			double st[3][6];
+
+			for (k = 0; k < 3; k++) {
+				pool_stats(&pools[d][sc][k], st[k]);
+				print_message("%s, %s, %-7s dE00 mean %.3f p95 %.3f max %.3f"
+					"  dE*ab mean %.3f p95 %.3f max %.3f\n",
+					d ? "synthetic" : "shipped", sc ? "leave-one-out"
+					: "15/45/110", flop_kind_name(kinds[k]), st[k][0],
+					st[k][1], st[k][2], st[k][3], st[k][4], st[k][5]);
+			}
+			for (k = 0; k < 3; k++)
+				assert_true(st[0][k] < st[1][k]);
+		}
+	flop_set_free(&set);
+}
+
 int
 main(void)
 {
@@ -850,6 +1145,10 @@ main(void)
 		cmocka_unit_test(test_base_white_diffuser),
 		cmocka_unit_test(test_base_norms_and_range),
 		cmocka_unit_test(test_base_gamut_clamp),
+		cmocka_unit_test(test_pchip_closed_forms),
+		cmocka_unit_test(test_default_exact_on_paints),
+		cmocka_unit_test(test_default_fifteen_degree_set),
+		cmocka_unit_test(test_holdout_default_beats_paper),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

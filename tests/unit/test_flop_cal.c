@@ -65,22 +65,23 @@ test_cal_matches_library(void **state)
 	assert_int_equal(flop_read(fp, "paints", 0, &set, &e), ERR_OK);
 	fclose(fp);
 	for (i = 0; i < set.n; i++)
-		for (kind = 0; kind < 2; kind++)
+		for (kind = 0; kind < FLOP_NKINDS; kind++)
 			for (norm = 0; norm < 2; norm++)
 				for (p = 0; p < 2; p++)
 					for (w = 0; w < 2; w++) {
 		lab_space sp;
 		flop_curve c;
 		flop_base b;
-		double args[9 + FLOP_CAL_NARGS] = { 0 };
+		double args[9 + FLOP_CAL_MAXARGS] = { 0 };
+		int nargs;
 
 		assert_int_equal(lab_space_init(&sp, whites[w], prims[p], &e), ERR_OK);
 		assert_int_equal(flop_fit(&set.s[i], (enum flop_kind)kind,
 			FLOP_CLAMP_HOLD, fit, 3, &c, &e), ERR_OK);
 		assert_int_equal(flop_base_init(&b, &c, &sp, (enum flop_norm)norm, &e),
 			ERR_OK);
-		flop_cal_args(&b, args + 9);
-		cal_state_set_args(st, args, 9 + FLOP_CAL_NARGS);
+		nargs = flop_cal_args(&b, args + 9);
+		cal_state_set_args(st, args, 9 + nargs);
 		for (tv = 0; tv < 90; tv += 17)
 			for (pv = 0; pv < 360; pv += 60) {
 				vec3 v = dir_polar(tv, pv);
@@ -234,8 +235,16 @@ test_written_material_matches_library(void **state)
 
 		if (form < 0 && (surf > 0 || ni > 0))
 			continue;       /* the base coat alone, once */
-		assert_int_equal(flop_fit(s, FLOP_LNGAMMA, FLOP_CLAMP_HOLD, fit, 3,
-			&c, &e), ERR_OK);
+		double nargs[FLOP_CAL_MAXARGS];
+
+		/* the default (the cubic through every positive angle) and a
+		 * quadratic through 15/45/110 */
+		if (pi % 2 == 0)
+			assert_int_equal(flop_fit(s, FLOP_PCHIP, FLOP_CLAMP_HOLD, NULL, 0,
+				&c, &e), ERR_OK);
+		else
+			assert_int_equal(flop_fit(s, FLOP_LNGAMMA, FLOP_CLAMP_HOLD, fit, 3,
+				&c, &e), ERR_OK);
 		assert_int_equal(flop_base_init(&b, &c, &sp, FLOP_NORM_PEAK, &e),
 			ERR_OK);
 		if (form >= 0)
@@ -252,10 +261,10 @@ test_written_material_matches_library(void **state)
 		assert_string_equal(m.modifier, "void");
 		assert_string_equal(m.id, "paint");
 		assert_int_equal(m.nint, 0);
-		assert_int_equal(m.nreal, 9 + (form >= 0 ? COAT_CAL_NARGS
-			: FLOP_CAL_NARGS));
-		for (k = 0; k < 9; k++)
-			assert_true(m.real[k] == 0);    /* all in the functions */
+		assert_int_equal(m.nreal, 9 + flop_cal_args(&b, nargs));
+		for (k = 0; k < 9; k++)     /* front diffuse: the Lambertian part */
+			assert_true(m.real[k] == (k < 3 ? (form >= 0 ? co.base.diffuse[k]
+				: b.diffuse[k]) : 0));
 		rad_eval_open(&m, &r);
 		for (tv = 1; tv < 90; tv += 11)
 			for (pv = 0; pv < 360; pv += 45) {
@@ -285,6 +294,10 @@ test_written_material_matches_library(void **state)
 
 						if (cal_call(r.st, r.fn[k], lv, 4, &got, &e) != ERR_OK)
 							fail_msg("%s: %s", s->name, e.msg);
+						/* the function is the rest of the diffuse part,
+						 * above the horizon */
+						if (l.z > 0)
+							got += m.real[k] / NUM_PI;
 						assert_close(got, rho[k], 1e-12, 1e-6);
 						checked++;
 					}

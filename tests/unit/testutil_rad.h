@@ -5,7 +5,7 @@
 #ifndef GONIO_TESTUTIL_RAD_H
 #define GONIO_TESTUTIL_RAD_H
 
-#define TRAD_MAX 64
+#define TRAD_MAX 256
 
 typedef struct trad_prim {
 	char modifier[64], type[64], id[64];
