@@ -245,13 +245,15 @@ int flop_sample_index(const flop_sample *s, const flop_curve *c, double *fi,
  * is reported.
  *
  * C_max, the normalisation:
- *   FLOP_NORM_PEAK   the largest value of any channel over the fitted range
- *                    (Westlund & Meyer): the brightest channel at its
- *                    brightest angle gets 1/pi.  Hue and flop are kept,
- *                    the paint's absolute lightness is not.
- *   FLOP_NORM_WHITE  1, the channel value of the CIELAB white (the perfect
- *                    diffuser): rho = R / pi with R the reflectance factor,
- *                    absolute, above 1/pi where L* > 100.
+ *   FLOP_NORM_WHITE  (Westlund & Meyer's footnote: R_max is the direct
+ *                    reflection of the source off a perfect diffuser) 1,
+ *                    the channel value of the CIELAB white: rho = R / pi
+ *                    with R the reflectance factor, absolute, above 1/pi
+ *                    where L* > 100.
+ *   FLOP_NORM_PEAK   (gonio's, not the paper's) the largest value of any
+ *                    channel over the fitted range: the brightest channel
+ *                    at its brightest angle gets 1/pi.  Hue and flop are
+ *                    kept, the paint's absolute lightness is not.
  * A perfect diffuser (L* = 100, a* = b* = 0 at every angle) gives 1/pi
  * under both.  The range is examined at FLOP_BASE_SAMPLES equally spaced
  * angles plus the fitted angles and the hold points.

@@ -69,7 +69,7 @@ usage(FILE *fp)
 {
 	fprintf(fp,
 "usage: %s [-f pchip,quad,lngamma|all] [-a angles|all] [-w white] [-p primaries]\n"
-"       [-n peak|white] [-c hold|none] [-s pattern] [-x pattern] [-z]\n"
+"       [-n white|peak] [-c hold|none] [-s pattern] [-x pattern] [-z]\n"
 "       [-C mirror | -r alpha | -g20|-g60|-g85 gloss] [-i ior] [-t sum|through|bare]\n"
 "       [-H | -m | -curve step | -polar theta | -o file.rad [-M name]] [file ...]\n"
 "  -f  interpolants: monotone cubic in ln gamma (pchip), the paper's quadratic\n"
@@ -79,7 +79,7 @@ usage(FILE *fp)
 "      hold-out by leaving one out)\n"
 "  -w  CIELAB white: %s (default d65/2)\n"
 "  -p  RGB primaries: srgb, radiance (default srgb)\n"
-"  -n  base-coat normalisation: peak or white (default peak)\n"
+"  -n  base-coat normalisation: white (the paper's, default) or peak\n"
 "  -c  beyond a stationary point: hold or none (default hold)\n"
 "  -s  only samples matching the pattern (repeatable)\n"
 "  -x  leave out samples matching the pattern (repeatable)\n"
@@ -128,7 +128,7 @@ parse_options(int argc, char **argv, struct options *o, int *first_file)
 	o->nangles = 0;
 	o->white = "d65/2";
 	o->primaries = "srgb";
-	o->norm = FLOP_NORM_PEAK;
+	o->norm = FLOP_NORM_WHITE;     /* the paper's */
 	o->clamp = FLOP_CLAMP_HOLD;
 	o->ior = 1.5;
 	o->ss = COAT_SS_THROUGH;

@@ -151,6 +151,12 @@ printf 'r 15as-45 40 30 20\nr 15as15 41 31 21\nr 15as45 42 32 22\nr 15as80 43 33
 # usage and defaults
 flopfit -h | grep -q '^usage: flopfit' || fail "-h"
 flopfit -defaults | grep -q -- '-f pchip,quad -a all' || fail "-defaults"
+# the paper's normalisation by default: C_max is the perfect diffuser's 1
+flopfit -defaults | grep -q -- '-n white' || fail "-defaults: -n white"
+near "$(col "$tmp/all.tsv" silver-metallic-paint pchip cmax)" 1 0 "default C_max"
+# -n peak: the brightest channel of silver (L* 108.56 at 15) is above 1
+flopfit -n peak -s silver-metallic-paint "$paints" |
+	awk -F '\t' 'NR == 2 { exit !($(NF - 2) > 1.1) }' || fail "-n peak C_max"
 
 # ---- tables for plotting: -curve and -polar -------------------------------------
 flopfit -curve 5 -s pearl-paint "$paints" >"$tmp/curve.tsv" || fail "-curve"
