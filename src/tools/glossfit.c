@@ -18,21 +18,10 @@ static const char *prog = "glossfit";
 
 #define MAX_REPORT 16
 
-static void
-usage(FILE *fp)
-{
-	fprintf(fp,
-	    "usage: glossfit [-m model] [-d r g b] [-s spec] [-r rough] [-ry rough]\n"
-	    "\t[-p name value] [-metal] [-t id value]... [-fit q[,q]]\n"
-	    "\t[-range q lo hi] [-like model [material options]] [-match id[,id]]\n"
-	    "\t[-i id[,id...]] [-e tol] [-F] [-hsum] [-w srgb|radiance] [-b budget]\n"
-	    "\t[-o file.rad] [-n name] [-u ux uy uz] [-regions file]\n"
-	    "\t[-inner-regions file] [-inner-at x y] [-H] [-list] [-h]\n");
-}
-
 typedef struct options {
 	tool_material tm, like;
-	int have_like;
+	tool_material *cur;     /* what the material options set */
+	int have_like, list;
 	fit_target t[FIT_MAX_FREE];
 	int nt;
 	const char *fit_list, *match_list, *report_list;
@@ -96,145 +85,141 @@ list_all(void)
 	tool_list_models();
 }
 
+/* -t id value */
+static int
+opt_target(const tool_opt *o, char **arg, err_rec *e)
+{
+	options *op = o->dest;
+	const meter_instrument *m = meter_instrument_find(arg[1]);
+
+	if (m == NULL)
+		return err_set(e, ERR_INPUT, "-t: unknown instrument '%s' (try "
+		    "-list)", arg[1]);
+	if (op->nt == FIT_MAX_FREE)
+		return err_set(e, ERR_INPUT, "at most %d targets", FIT_MAX_FREE);
+	op->t[op->nt].ins = m;
+	return parse_real(arg[2], arg[0], -1e9, 1e9, &op->t[op->nt++].value, e);
+}
+
+/* -range q lo hi */
+static int
+opt_range(const tool_opt *o, char **arg, err_rec *e)
+{
+	options *op = o->dest;
+	int rc;
+
+	if (op->nrange == FIT_MAX_FREE)
+		return err_set(e, ERR_INPUT, "at most %d -range options",
+		    FIT_MAX_FREE);
+	op->range_q[op->nrange] = arg[1];
+	if ((rc = parse_real(arg[2], arg[0], -1e300, 1e300,
+	    &op->range[op->nrange][0], e)) != ERR_OK ||
+	    (rc = parse_real(arg[3], arg[0], -1e300, 1e300,
+	    &op->range[op->nrange][1], e)) != ERR_OK)
+		return rc;
+	op->nrange++;
+	return ERR_OK;
+}
+
+/* -like model: the material options after it describe the reference */
+static int
+opt_like(const tool_opt *o, char **arg, err_rec *e)
+{
+	options *op = o->dest;
+
+	if (op->have_like)
+		return err_set(e, ERR_INPUT, "-like given twice");
+	tool_material_init(&op->like, arg[1]);
+	op->have_like = 1;
+	op->cur = &op->like;
+	return ERR_OK;
+}
+
+/* 0 to go on, TOOL_DONE after the help, or an exit status. */
 static int
 parse_args(int argc, char **argv, options *op)
 {
-	tool_material *cur = &op->tm;
-	int i, rc;
-	err_rec e;
+	const char *const weights[] = { "srgb", "radiance", NULL };
+	const int weight_values[] = { BRDF_WEIGHT_SRGB, BRDF_WEIGHT_RADIANCE };
+	tool_opt mat[TOOL_MATERIAL_OPTS + 1], opts[] = {
+		{ .name = "-t", .kind = TOOL_CALL, .nval = 2, .fn = opt_target,
+		  .dest = op, .metavar = "id value", .help = "A target: the "
+		  "reading of instrument id (repeatable)." },
+		{ .name = "-fit", .kind = TOOL_STRING, .dest = &op->fit_list,
+		  .metavar = "q,...", .help = "The quantities to solve for "
+		  "(spec, rough or parameter names; default: rough for one "
+		  "target, spec and rough for two)." },
+		{ .name = "-range", .kind = TOOL_CALL, .nval = 3, .fn = opt_range,
+		  .dest = op, .metavar = "q lo hi", .help = "Search a fitted "
+		  "quantity between lo and hi." },
+		{ .name = "-like", .kind = TOOL_CALL, .nval = 1, .fn = opt_like,
+		  .dest = op, .metavar = "model", .help = "Targets from the "
+		  "readings of a reference material of this model, described by "
+		  "the material options after -like." },
+		{ .name = "-match", .kind = TOOL_STRING, .dest = &op->match_list,
+		  .metavar = "id,...", .help = "The instruments -like matches "
+		  "(default d523-60, or d523-20,d523-60 for two quantities)." },
+		{ .name = "-i", .kind = TOOL_STRING, .dest = &op->report_list,
+		  .metavar = "id,...", .help = "Also report these instruments' "
+		  "readings (without targets: d523-20,d523-60,d523-85)." },
+		{ .name = "-e", .kind = TOOL_REAL, .nval = 1, .lo = 1e-6,
+		  .hi = 10.0, .dest = &op->fo.tol, .metavar = "tol",
+		  .help = "Tolerance of the fitted readings in their units." },
+		{ .name = "-F", .kind = TOOL_FLAG,
+		  .dest = &op->fo.meter.fresnel_scale, .help = "Fresnel scaling "
+		  "of the lobe at each meter angle (no -o with it)." },
+		{ .name = "-hsum", .kind = TOOL_FLAG, .dest = &op->fo.meter.haze_sum,
+		  .help = "Haze as the sum of its two sides instead of their "
+		  "mean." },
+		{ .name = "-w", .kind = TOOL_CHOICE, .dest = &op->fo.meter.weighting,
+		  .choices = weights, .values = weight_values,
+		  .metavar = "srgb|radiance", .help = "Luminance weights of the "
+		  "RGB reflectance: sRGB (the default) or Radiance's." },
+		{ .name = "-b", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
+		  .fn = tool_opt_budget, .dest = &op->fo.meter.max_evals,
+		  .metavar = "budget", .help = "Model evaluations allowed per "
+		  "reading." },
+		{ .name = "-o", .kind = TOOL_STRING, .dest = &op->out,
+		  .metavar = "file.rad", .help = "Write the Radiance material to "
+		  "the file (- for standard output, instead of the table)." },
+		{ .name = "-n", .kind = TOOL_STRING, .dest = &op->name,
+		  .metavar = "name", .help = "The material's name (default "
+		  "material)." },
+		{ .name = "-u", .kind = TOOL_REAL, .nval = 3, .lo = -1e6, .hi = 1e6,
+		  .dest = op->u, .metavar = "ux uy uz", .help = "The u direction "
+		  "of an anisotropic material (default 1 0 0)." },
+		{ .name = "-regions", .kind = TOOL_STRING, .dest = &op->regions,
+		  .metavar = "file", .help = "Write the outer integration regions "
+		  "of the first reported reading." },
+		{ .name = "-inner-regions", .kind = TOOL_STRING,
+		  .dest = &op->inner_regions, .metavar = "file", .help = "Write "
+		  "the regions of one inner integral (see -inner-at)." },
+		{ .name = "-inner-at", .kind = TOOL_REAL, .nval = 2, .lo = -45,
+		  .hi = 45, .dest = op->inner_at, .metavar = "x y",
+		  .help = "The outer point of -inner-regions, degrees in the "
+		  "aperture (default 0 0)." },
+		{ .name = "-H", .kind = TOOL_FLAG, .dest = &op->human,
+		  .help = "Human-readable layout." },
+		{ .name = "-list", .kind = TOOL_FLAG, .dest = &op->list,
+		  .help = "List the instruments, and the models with their "
+		  "parameters." },
+		{ .name = NULL }
+	};
+	const tool_cmd cmd = { .prog = "glossfit", .operands = "",
+		.about = "Model parameters from gloss, haze and DOI targets, and "
+		"the Radiance material that has them.", .shared = mat,
+		.opts = opts };
+	char **ops;
+	int nops, rc;
 
-	for (i = 1; i < argc; i++) {
-		const char *a = argv[i];
-		double v;
-
-		rc = tool_material_option(prog, argc, argv, &i, cur);
-		if (rc < 0)
-			return 1;
-		if (rc > 0)
-			continue;
-		if (strcmp(a, "-h") == 0) {
-			usage(stdout);
-			return -1;
-		} else if (strcmp(a, "-list") == 0) {
-			list_all();
-			return -1;
-		} else if (strcmp(a, "-t") == 0) {
-			const char *id = tool_next(prog, argc, argv, &i);
-			const meter_instrument *m;
-
-			if (id == NULL)
-				return 1;
-			if ((m = meter_instrument_find(id)) == NULL) {
-				fprintf(stderr, "%s: -t: unknown instrument '%s' (try "
-				    "-list)\n", prog, id);
-				return 1;
-			}
-			if (op->nt == FIT_MAX_FREE) {
-				fprintf(stderr, "%s: at most %d targets\n", prog,
-				    FIT_MAX_FREE);
-				return 1;
-			}
-			if (i + 1 >= argc) {
-				fprintf(stderr, "%s: option -t needs a value after "
-				    "the instrument\n", prog);
-				return 1;
-			}
-			err_clear(&e);
-			if (parse_real(argv[++i], "-t", -1e9, 1e9, &v, &e) != ERR_OK)
-				return tool_fail(prog, &e);
-			op->t[op->nt].ins = m;
-			op->t[op->nt++].value = v;
-		} else if (strcmp(a, "-fit") == 0) {
-			if ((op->fit_list = tool_next(prog, argc, argv, &i)) == NULL)
-				return 1;
-		} else if (strcmp(a, "-range") == 0) {
-			if (op->nrange == FIT_MAX_FREE) {
-				fprintf(stderr, "%s: at most %d -range options\n", prog,
-				    FIT_MAX_FREE);
-				return 1;
-			}
-			if ((op->range_q[op->nrange] = tool_next(prog, argc, argv,
-			    &i)) == NULL ||
-			    tool_real(prog, argc, argv, &i, -1e300, 1e300,
-			    &op->range[op->nrange][0]) ||
-			    tool_real(prog, argc, argv, &i, -1e300, 1e300,
-			    &op->range[op->nrange][1]))
-				return 1;
-			op->nrange++;
-		} else if (strcmp(a, "-like") == 0) {
-			if (op->have_like) {
-				fprintf(stderr, "%s: -like given twice\n", prog);
-				return 1;
-			}
-			tool_material_init(&op->like, NULL);
-			if ((op->like.model = tool_next(prog, argc, argv, &i)) == NULL)
-				return 1;
-			op->have_like = 1;
-			cur = &op->like;
-		} else if (strcmp(a, "-match") == 0) {
-			if ((op->match_list = tool_next(prog, argc, argv, &i)) == NULL)
-				return 1;
-		} else if (strcmp(a, "-i") == 0) {
-			if ((op->report_list = tool_next(prog, argc, argv, &i)) == NULL)
-				return 1;
-		} else if (strcmp(a, "-e") == 0) {
-			if (tool_real(prog, argc, argv, &i, 1e-6, 10.0, &op->fo.tol))
-				return 1;
-		} else if (strcmp(a, "-F") == 0) {
-			op->fo.meter.fresnel_scale = 1;
-		} else if (strcmp(a, "-hsum") == 0) {
-			op->fo.meter.haze_sum = 1;
-		} else if (strcmp(a, "-w") == 0) {
-			const char *t = tool_next(prog, argc, argv, &i);
-
-			if (t == NULL)
-				return 1;
-			if (strcmp(t, "srgb") == 0)
-				op->fo.meter.weighting = BRDF_WEIGHT_SRGB;
-			else if (strcmp(t, "radiance") == 0)
-				op->fo.meter.weighting = BRDF_WEIGHT_RADIANCE;
-			else {
-				fprintf(stderr, "%s: -w: unknown weighting '%s' "
-				    "(srgb or radiance)\n", prog, t);
-				return 1;
-			}
-		} else if (strcmp(a, "-b") == 0) {
-			if (tool_real(prog, argc, argv, &i, 1000.0, 1e12, &v))
-				return 1;
-			op->fo.meter.max_evals = (long)v;
-		} else if (strcmp(a, "-o") == 0) {
-			if ((op->out = tool_next(prog, argc, argv, &i)) == NULL)
-				return 1;
-		} else if (strcmp(a, "-n") == 0) {
-			if ((op->name = tool_next(prog, argc, argv, &i)) == NULL)
-				return 1;
-		} else if (strcmp(a, "-u") == 0) {
-			int k;
-
-			for (k = 0; k < 3; k++)
-				if (tool_real(prog, argc, argv, &i, -1e6, 1e6, &op->u[k]))
-					return 1;
-		} else if (strcmp(a, "-regions") == 0) {
-			if ((op->regions = tool_next(prog, argc, argv, &i)) == NULL)
-				return 1;
-		} else if (strcmp(a, "-inner-regions") == 0) {
-			if ((op->inner_regions = tool_next(prog, argc, argv, &i)) ==
-			    NULL)
-				return 1;
-		} else if (strcmp(a, "-inner-at") == 0) {
-			int k;
-
-			for (k = 0; k < 2; k++)
-				if (tool_real(prog, argc, argv, &i, -45.0, 45.0,
-				    &op->inner_at[k]))
-					return 1;
-		} else if (strcmp(a, "-H") == 0) {
-			op->human = 1;
-		} else {
-			fprintf(stderr, "%s: unknown option '%s'\n", prog, a);
-			usage(stderr);
-			return 1;
-		}
+	op->cur = &op->tm;
+	tool_material_opts(&op->cur, mat);
+	if ((rc = tool_parse(&cmd, argc, argv, &ops, &nops)) != 0)
+		return rc;
+	free(ops);
+	if (op->list) {
+		list_all();
+		return TOOL_DONE;
 	}
 	return 0;
 }
@@ -503,10 +488,10 @@ main(int argc, char **argv)
 	fit_opts_init(&op.fo);
 	op.u[0] = 1.0;
 	rc = parse_args(argc, argv, &op);
-	if (rc < 0)
+	if (rc == TOOL_DONE)
 		return tool_close_stdout(prog);
-	if (rc > 0)
-		return 1;
+	if (rc != 0)
+		return rc;
 	err_clear(&e);
 	if (tool_material_make(&op.tm, &b, &e) != ERR_OK)
 		return tool_fail(prog, &e);

@@ -16,17 +16,6 @@ static const char *prog = "glossmeter";
 
 #define MAX_INSTR 32
 
-static void
-usage(FILE *fp)
-{
-	fprintf(fp,
-	    "usage: glossmeter [-m model] [-d r g b] [-s spec] [-r rough] [-ry rough]\n"
-	    "\t[-p name value] [-metal] [-i id[,id...]] [-F] [-t reltol] [-a abstol]\n"
-	    "\t[-b budget] [-w srgb|radiance] [-sides] [-hsum] [-g angle] [-S par perp]\n"
-	    "\t[-R par perp] [-o offset] [-std index] [-rot deg] [-tilt deg]\n"
-	    "\t[-sweep param lo hi n [-lin | -log]] [-H] [-list] [-h]\n");
-}
-
 /* Geometry options: each one replaces one field of every instrument. */
 typedef struct geom_override {
 	double theta, src[2], rec[2], offset, std_ior, rotation, tilt;
@@ -358,135 +347,135 @@ print_material(const brdf_inst *b, const meter_opts *o)
 	    "Radiance (0.265, 0.670, 0.065)");
 }
 
+/* -sweep param lo hi n */
 static int
-pair(int argc, char **argv, int *i, double lo, double hi, double v[2])
+opt_sweep(const tool_opt *o, char **arg, err_rec *e)
 {
-	return tool_real(prog, argc, argv, i, lo, hi, &v[0]) ||
-	    tool_real(prog, argc, argv, i, lo, hi, &v[1]);
+	sweep *sw = o->dest;
+	double v;
+	int rc;
+
+	sw->param = arg[1];
+	if ((rc = parse_real(arg[2], arg[0], -1e300, 1e300, &sw->lo, e)) ||
+	    (rc = parse_real(arg[3], arg[0], -1e300, 1e300, &sw->hi, e)) ||
+	    (rc = parse_real(arg[4], arg[0], 1.0, 100000.0, &v, e)))
+		return rc;
+	if (v != floor(v))
+		return err_set(e, ERR_INPUT, "-sweep: the step count %g is not a "
+		    "whole number", v);
+	sw->n = (long)v;
+	return ERR_OK;
 }
 
 int
 main(int argc, char **argv)
 {
-	tool_material tm;
+	tool_material tm, *cur = &tm;
 	geom_override go;
 	meter_opts o;
 	selection sel;
 	sweep sw;
 	brdf_inst b;
 	const char *ilist = NULL;
-	int i, human = 0, do_sweep = 0, unconverged = 0, rc;
+	const char *const weights[] = { "srgb", "radiance", NULL };
+	const int weight_values[] = { BRDF_WEIGHT_SRGB, BRDF_WEIGHT_RADIANCE };
+	char **ops;
+	int nops, human = 0, do_sweep = 0, list = 0, unconverged = 0, rc;
 	err_rec e;
+	tool_opt mat[TOOL_MATERIAL_OPTS + 1], opts[] = {
+		{ .name = "-i", .kind = TOOL_STRING, .dest = &ilist,
+		  .metavar = "id,...", .help = "Instruments to read, comma "
+		  "separated (default: all)." },
+		{ .name = "-F", .kind = TOOL_FLAG, .dest = &o.fresnel_scale,
+		  .help = "Fresnel scaling: multiply the lobe of a model without a "
+		  "Fresnel term by F(standard, meter angle)." },
+		{ .name = "-t", .kind = TOOL_REAL, .nval = 1, .lo = 1e-13,
+		  .hi = 0.1, .dest = &o.rel_tol, .metavar = "reltol",
+		  .help = "Relative tolerance of each reading." },
+		{ .name = "-a", .kind = TOOL_REAL, .nval = 1, .lo = 0, .hi = 100,
+		  .dest = &o.abs_tol, .metavar = "abstol",
+		  .help = "Absolute tolerance in gloss units." },
+		{ .name = "-b", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
+		  .fn = tool_opt_budget, .dest = &o.max_evals,
+		  .metavar = "budget", .help = "Model evaluations allowed per "
+		  "reading (default 5e7)." },
+		{ .name = "-w", .kind = TOOL_CHOICE, .dest = &o.weighting,
+		  .choices = weights, .values = weight_values,
+		  .metavar = "srgb|radiance", .help = "Luminance weights of the "
+		  "RGB reflectance: sRGB (the default) or Radiance's." },
+		{ .name = "-sides", .kind = TOOL_FLAG, .dest = &o.sides,
+		  .help = "Also print each side of haze and DOI readings." },
+		{ .name = "-hsum", .kind = TOOL_FLAG, .dest = &o.haze_sum,
+		  .help = "Report haze as the sum of its two sides instead of "
+		  "their mean." },
+		{ .name = "-g", .kind = TOOL_REAL, .nval = 1, .lo = -1e9,
+		  .hi = 1e9, .dest = &go.theta, .seen = &go.have_theta,
+		  .metavar = "angle", .help = "Specular angle in degrees." },
+		{ .name = "-S", .kind = TOOL_REAL, .nval = 2, .lo = -1e9,
+		  .hi = 1e9, .dest = go.src, .seen = &go.have_src,
+		  .metavar = "par perp", .help = "Source aperture, full widths in "
+		  "degrees." },
+		{ .name = "-R", .kind = TOOL_REAL, .nval = 2, .lo = -1e9,
+		  .hi = 1e9, .dest = go.rec, .seen = &go.have_rec,
+		  .metavar = "par perp", .help = "Receptor aperture, full widths "
+		  "in degrees." },
+		{ .name = "-o", .kind = TOOL_REAL, .nval = 1, .lo = -1e9,
+		  .hi = 1e9, .dest = &go.offset, .seen = &go.have_offset,
+		  .metavar = "offset", .help = "Aspecular offset of the side "
+		  "receptors in degrees." },
+		{ .name = "-std", .kind = TOOL_REAL, .nval = 1, .lo = -1e9,
+		  .hi = 1e9, .dest = &go.std_ior, .seen = &go.have_std,
+		  .metavar = "index", .help = "Refractive index of the "
+		  "standard." },
+		{ .name = "-rot", .kind = TOOL_REAL, .nval = 1, .lo = -360,
+		  .hi = 360, .dest = &go.rotation, .seen = &go.have_rot,
+		  .metavar = "deg", .help = "Rotation of the sample about its "
+		  "normal (anisotropic models)." },
+		{ .name = "-tilt", .kind = TOOL_REAL, .nval = 1, .lo = -1e9,
+		  .hi = 1e9, .dest = &go.tilt, .seen = &go.have_tilt,
+		  .metavar = "deg", .help = "Tilt of the sample in the plane of "
+		  "incidence; the standard stays level." },
+		{ .name = "-sweep", .kind = TOOL_CALL, .nval = 4, .fn = opt_sweep,
+		  .dest = &sw, .seen = &do_sweep, .metavar = "param lo hi n",
+		  .help = "Readings against param (spec, rough or a parameter "
+		  "name) at n values from lo to hi." },
+		{ .name = "-lin", .kind = TOOL_FLAG, .dest = &sw.scale, .ival = 1,
+		  .help = "Linear spacing of the sweep." },
+		{ .name = "-log", .kind = TOOL_FLAG, .dest = &sw.scale, .ival = 2,
+		  .help = "Logarithmic spacing of the sweep (the default for "
+		  "roughness-like parameters)." },
+		{ .name = "-H", .kind = TOOL_FLAG, .dest = &human,
+		  .help = "Human-readable layout." },
+		{ .name = "-list", .kind = TOOL_FLAG, .dest = &list,
+		  .help = "List the instruments, and the models with their "
+		  "parameters." },
+		{ .name = NULL }
+	};
+	const tool_cmd cmd = { .prog = "glossmeter", .operands = "",
+		.about = "Standard gloss, haze and DOI readings of a reflection "
+		"model, integrated through the instruments' apertures.",
+		.shared = mat, .opts = opts, .more = "Geometry options reshape every selected "
+		"instrument (d4039 takes only -std, -rot and -tilt); given without "
+		"-i, they select custom." };
 
 	tool_material_init(&tm, "ward-gmd");
 	memset(&go, 0, sizeof go);
 	memset(&sw, 0, sizeof sw);
 	meter_opts_init(&o);
-	for (i = 1; i < argc; i++) {
-		const char *a = argv[i];
-		double v;
-
-		rc = tool_material_option(prog, argc, argv, &i, &tm);
-		if (rc < 0)
-			return 1;
-		if (rc > 0)
-			continue;
-		if (strcmp(a, "-h") == 0) {
-			usage(stdout);
-			return tool_close_stdout(prog);
-		} else if (strcmp(a, "-list") == 0) {
-			list_instruments();
-			printf("\n");
-			tool_list_models();
-			return tool_close_stdout(prog);
-		} else if (strcmp(a, "-i") == 0) {
-			if ((ilist = tool_next(prog, argc, argv, &i)) == NULL)
-				return 1;
-		} else if (strcmp(a, "-F") == 0) {
-			o.fresnel_scale = 1;
-		} else if (strcmp(a, "-t") == 0) {
-			if (tool_real(prog, argc, argv, &i, 1e-13, 0.1, &o.rel_tol))
-				return 1;
-		} else if (strcmp(a, "-a") == 0) {
-			if (tool_real(prog, argc, argv, &i, 0.0, 100.0, &o.abs_tol))
-				return 1;
-		} else if (strcmp(a, "-b") == 0) {
-			if (tool_real(prog, argc, argv, &i, 1000.0, 1e12, &v))
-				return 1;
-			o.max_evals = (long)v;
-		} else if (strcmp(a, "-w") == 0) {
-			const char *t = tool_next(prog, argc, argv, &i);
-
-			if (t == NULL)
-				return 1;
-			if (strcmp(t, "srgb") == 0)
-				o.weighting = BRDF_WEIGHT_SRGB;
-			else if (strcmp(t, "radiance") == 0)
-				o.weighting = BRDF_WEIGHT_RADIANCE;
-			else {
-				fprintf(stderr, "%s: -w: unknown weighting '%s' "
-				    "(srgb or radiance)\n", prog, t);
-				return 1;
-			}
-		} else if (strcmp(a, "-sides") == 0) {
-			o.sides = 1;
-		} else if (strcmp(a, "-hsum") == 0) {
-			o.haze_sum = 1;
-		} else if (strcmp(a, "-g") == 0) {
-			if (tool_real(prog, argc, argv, &i, -1e9, 1e9, &go.theta))
-				return 1;
-			go.have_theta = 1;
-		} else if (strcmp(a, "-S") == 0) {
-			if (pair(argc, argv, &i, -1e9, 1e9, go.src))
-				return 1;
-			go.have_src = 1;
-		} else if (strcmp(a, "-R") == 0) {
-			if (pair(argc, argv, &i, -1e9, 1e9, go.rec))
-				return 1;
-			go.have_rec = 1;
-		} else if (strcmp(a, "-o") == 0) {
-			if (tool_real(prog, argc, argv, &i, -1e9, 1e9, &go.offset))
-				return 1;
-			go.offset = fabs(go.offset);
-			go.have_offset = 1;
-		} else if (strcmp(a, "-std") == 0) {
-			if (tool_real(prog, argc, argv, &i, -1e9, 1e9, &go.std_ior))
-				return 1;
-			go.have_std = 1;
-		} else if (strcmp(a, "-rot") == 0) {
-			if (tool_real(prog, argc, argv, &i, -360.0, 360.0,
-			    &go.rotation))
-				return 1;
-			go.have_rot = 1;
-		} else if (strcmp(a, "-tilt") == 0) {
-			if (tool_real(prog, argc, argv, &i, -1e9, 1e9, &go.tilt))
-				return 1;
-			go.have_tilt = 1;
-		} else if (strcmp(a, "-sweep") == 0) {
-			if ((sw.param = tool_next(prog, argc, argv, &i)) == NULL ||
-			    tool_real(prog, argc, argv, &i, -1e300, 1e300, &sw.lo) ||
-			    tool_real(prog, argc, argv, &i, -1e300, 1e300, &sw.hi) ||
-			    tool_real(prog, argc, argv, &i, 1.0, 100000.0, &v))
-				return 1;
-			if (v != floor(v)) {
-				fprintf(stderr, "%s: -sweep: the step count %g is "
-				    "not a whole number\n", prog, v);
-				return 1;
-			}
-			sw.n = (long)v;
-			do_sweep = 1;
-		} else if (strcmp(a, "-lin") == 0) {
-			sw.scale = 1;
-		} else if (strcmp(a, "-log") == 0) {
-			sw.scale = 2;
-		} else if (strcmp(a, "-H") == 0) {
-			human = 1;
-		} else {
-			fprintf(stderr, "%s: unknown option '%s'\n", prog, a);
-			usage(stderr);
-			return 1;
-		}
+	tool_material_opts(&cur, mat);
+	rc = tool_parse(&cmd, argc, argv, &ops, &nops);
+	if (rc == TOOL_DONE)
+		return tool_close_stdout(prog);
+	if (rc != 0)
+		return rc;
+	free(ops);
+	if (list) {
+		list_instruments();
+		printf("\n");
+		tool_list_models();
+		return tool_close_stdout(prog);
 	}
+	go.offset = fabs(go.offset);
 	err_clear(&e);
 	if ((rc = tool_material_make(&tm, &b, &e)) != ERR_OK)
 		return tool_fail(prog, &e);

@@ -17,15 +17,6 @@ static const char *const prog = "psurf";
 
 #define MAX_GRID 4096L
 
-static void
-usage(FILE *fp)
-{
-	fprintf(fp,
-	    "usage: psurf material name 'x(s,t)' 'y(s,t)' 'z(s,t)' m n [-e expr]\n"
-	    "\t[-f file] [-t dx dy dz] [-s]\n"
-	    "       psurf -h\n");
-}
-
 static vec3
 vminus(vec3 a, vec3 b)
 {
@@ -425,28 +416,33 @@ main(int argc, char **argv)
 	grid gr;
 	err_rec e;
 	long m, n, i, j, id = 1;
-	int rc, smooth = 0;
+	int rc, smooth = 0, nops;
+	char **ops = NULL;
+	tool_opt opts[TOOL_GEN_OPTS + 1];
+	const tool_cmd cmd = { .prog = prog,
+		.operands = "material name 'x(s,t)' 'y(s,t)' 'z(s,t)' m n",
+		.about = "A parametric surface x(s,t), y(s,t), z(s,t) in the .cal "
+		"language as Radiance polygons over an m by n grid of s and t in "
+		"[0, 1].", .shared = opts, .lead = 7, .min_ops = 7, .max_ops = 7 };
 
 	err_clear(&e);
 	memset(&g, 0, sizeof g);
-	if (argc == 2 && strcmp(argv[1], "-h") == 0) {
-		usage(stdout);
-		return tool_close_stdout(prog);
-	}
-	if (argc < 8) {
-		usage(stderr);
-		return 1;
-	}
-	if (parse_long(argv[6], "m", 1, MAX_GRID, &m, &e) != ERR_OK ||
-	    parse_long(argv[7], "n", 1, MAX_GRID, &n, &e) != ERR_OK)
-		return tool_fail(prog, &e);
 	if ((rc = tool_gen_init(&g, params, 2, &e)) != ERR_OK)
 		goto fail;
-	if ((rc = tool_gen_options(&g, argc, argv, 8, off, &smooth, &e)) !=
-	    ERR_OK)
-		goto fail;
-	if ((rc = tool_gen_finish(&g, (const char *const *)argv + 3, names, 3,
-	    &e)) != ERR_OK)
+	tool_gen_opts(&g, off, &smooth, "Triangles whose shading normals a "
+	    "texfunc with smooth.cal interpolates.", opts);
+	if ((rc = tool_parse(&cmd, argc, argv, &ops, &nops)) != 0) {
+		tool_gen_free(&g);
+		return rc == TOOL_DONE ? tool_close_stdout(prog) : rc;
+	}
+	free(ops);
+	rc = parse_long(argv[6], "m", 1, MAX_GRID, &m, &e);
+	if (rc == ERR_OK)
+		rc = parse_long(argv[7], "n", 1, MAX_GRID, &n, &e);
+	if (rc == ERR_OK)
+		rc = tool_gen_finish(&g, (const char *const *)argv + 3, names, 3,
+		    &e);
+	if (rc != ERR_OK)
 		goto fail;
 
 	/* every point first: an error leaves no partial output */

@@ -20,15 +20,6 @@ static const char *const prog = "revolve";
  * the crease (a rim, the edge of a base). */
 #define CREASE_COS 0.5
 
-static void
-usage(FILE *fp)
-{
-	fprintf(fp,
-	    "usage: revolve material name 'z(t)' 'r(t)' nseg [-e expr] [-f file]\n"
-	    "\t[-t dx dy dz] [-s]\n"
-	    "       revolve -h\n");
-}
-
 /* Primitive name.i of mat, or of its texture name.ti when tex. */
 static void
 print_prim(const char *mat, int tex, const char *type, const char *name,
@@ -145,26 +136,32 @@ main(int argc, char **argv)
 	tool_gen g;
 	err_rec e;
 	long nseg, i;
-	int rc, smooth = 0, tex;
+	int rc, smooth = 0, tex, nops;
+	char **ops = NULL;
+	tool_opt opts[TOOL_GEN_OPTS + 1];
+	const tool_cmd cmd = { .prog = prog,
+		.operands = "material name 'z(t)' 'r(t)' nseg", .about = "A "
+		"surface of revolution about the z axis as Radiance cones, cups, "
+		"cylinders, tubes and rings, from a profile z(t), r(t) in the .cal "
+		"language, t in [0, 1] in nseg steps.", .shared = opts,
+		.lead = 5, .min_ops = 5, .max_ops = 5 };
 
 	err_clear(&e);
-	if (argc == 2 && strcmp(argv[1], "-h") == 0) {
-		usage(stdout);
-		return tool_close_stdout(prog);
-	}
-	if (argc < 6) {
-		usage(stderr);
-		return 1;
-	}
-	if (parse_long(argv[5], "nseg", 1, MAX_SEGMENTS, &nseg, &e) != ERR_OK)
-		return tool_fail(prog, &e);
 	if ((rc = tool_gen_init(&g, params, 1, &e)) != ERR_OK)
 		goto fail;
-	if ((rc = tool_gen_options(&g, argc, argv, 6, off, &smooth, &e)) !=
-	    ERR_OK)
-		goto fail;
-	if ((rc = tool_gen_finish(&g, (const char *const *)argv + 3, names, 2,
-	    &e)) != ERR_OK)
+	tool_gen_opts(&g, off, &smooth, "Smoothed shading: a texfunc "
+	    "(revsmooth.cal) per step turns the normal into its neighbours', "
+	    "except across creases.", opts);
+	if ((rc = tool_parse(&cmd, argc, argv, &ops, &nops)) != 0) {
+		tool_gen_free(&g);
+		return rc == TOOL_DONE ? tool_close_stdout(prog) : rc;
+	}
+	free(ops);
+	rc = parse_long(argv[5], "nseg", 1, MAX_SEGMENTS, &nseg, &e);
+	if (rc == ERR_OK)
+		rc = tool_gen_finish(&g, (const char *const *)argv + 3, names, 2,
+		    &e);
+	if (rc != ERR_OK)
 		goto fail;
 
 	/* every point first: an error leaves no partial output */

@@ -10,6 +10,7 @@
 
 #include "base/err.h"
 #include "models/brdf.h"
+#include "tool_opt.h"
 
 /* Print "prog: msg" for e; return its exit status. */
 int tool_fail(const char *prog, const err_rec *e);
@@ -19,10 +20,6 @@ int tool_close_stdout(const char *prog);
 
 /* The argument after argv[*i] (advancing *i), or NULL after a message. */
 const char *tool_next(const char *prog, int argc, char **argv, int *i);
-
-/* Parse the next argument as a real in [lo, hi]; 0 or exit status 1. */
-int tool_real(const char *prog, int argc, char **argv, int *i,
-	double lo, double hi, double *out);
 
 /* Material options: -m model, -d r g b, -s spec, -r rough, -ry rough_y,
  * -p name value, -metal.  Parsed raw, resolved once the model is known. */
@@ -42,10 +39,15 @@ typedef struct tool_material {
 } tool_material;
 
 void tool_material_init(tool_material *tm, const char *default_model);
-/* 1 when argv[*i] was a material option (consumed), 0 when it is not,
- * or -1 after printing a usage message. */
-int tool_material_option(const char *prog, int argc, char **argv, int *i,
-	tool_material *tm);
+/* The material options as a table of TOOL_MATERIAL_OPTS entries and the
+ * end, written to out; they fill *cur, which may change while parsing
+ * (glossfit -like). */
+#define TOOL_MATERIAL_OPTS 7
+void tool_material_opts(tool_material **cur, tool_opt *out);
+/* A TOOL_CALL for -b budget: model evaluations per reading, into the
+ * long at o->dest. */
+int tool_opt_budget(const tool_opt *o, char **arg, err_rec *e);
+
 /* Build the instance; ERR_INPUT with a message for unknown names. */
 int tool_material_make(const tool_material *tm, brdf_inst *b, err_rec *e);
 
@@ -70,11 +72,13 @@ typedef struct tool_gen {
 /* A program with the library, the parameters declared and RAYPATH set. */
 int tool_gen_init(tool_gen *g, const char *const *params, int nparam,
 	err_rec *e);
-/* The options argv[first..]: -e expr and -f file (loaded), -t dx dy dz
- * (into off), -s (sets *smooth; refused when smooth is NULL); ERR_INPUT
- * for any other. */
-int tool_gen_options(tool_gen *g, int argc, char **argv, int first,
-	double off[3], int *smooth, err_rec *e);
+/* The generators' options as a table of TOOL_GEN_OPTS entries and the
+ * end, written to out: -e expr and -f file (loaded into g's program in
+ * their order), -t dx dy dz (into off), -s (sets *smooth; smooth_help
+ * says what it does). */
+#define TOOL_GEN_OPTS 4
+void tool_gen_opts(tool_gen *g, double off[3], int *smooth,
+	const char *smooth_help, tool_opt *out);
 /* Add the expressions (named for messages), link, make the state. */
 int tool_gen_finish(tool_gen *g, const char *const *exprs,
 	const char *const *names, int nexpr, err_rec *e);

@@ -34,21 +34,6 @@ tool_next(const char *prog, int argc, char **argv, int *i)
 	return argv[++*i];
 }
 
-int
-tool_real(const char *prog, int argc, char **argv, int *i, double lo,
-	double hi, double *out)
-{
-	const char *opt = argv[*i], *t = tool_next(prog, argc, argv, i);
-	err_rec e;
-
-	if (t == NULL)
-		return 1;
-	err_clear(&e);
-	if (parse_real(t, opt, lo, hi, out, &e) != ERR_OK)
-		return tool_fail(prog, &e);
-	return 0;
-}
-
 void
 tool_material_init(tool_material *tm, const char *default_model)
 {
@@ -56,61 +41,119 @@ tool_material_init(tool_material *tm, const char *default_model)
 	tm->model = default_model;
 }
 
-int
-tool_material_option(const char *prog, int argc, char **argv, int *i,
-	tool_material *tm)
+static tool_material *
+cur_material(const tool_opt *o)
 {
-	const char *a = argv[*i];
+	return *(tool_material **)o->dest;
+}
+
+static int
+mat_model(const tool_opt *o, char **arg, err_rec *e)
+{
+	(void)e;
+	cur_material(o)->model = arg[1];
+	return ERR_OK;
+}
+
+static int
+mat_colour(const tool_opt *o, char **arg, err_rec *e)
+{
+	tool_material *tm = cur_material(o);
+	int k, rc;
+
+	for (k = 0; k < 3; k++)
+		if ((rc = parse_real(arg[1 + k], arg[0], 0.0, 1.0, &tm->colour[k],
+		    e)) != ERR_OK)
+			return rc;
+	tm->have_colour = 1;
+	return ERR_OK;
+}
+
+static int
+mat_spec(const tool_opt *o, char **arg, err_rec *e)
+{
+	tool_material *tm = cur_material(o);
+
+	tm->have_spec = 1;
+	return parse_real(arg[1], arg[0], 0.0, 1.0, &tm->spec, e);
+}
+
+static int
+mat_rough(const tool_opt *o, char **arg, err_rec *e)
+{
+	tool_material *tm = cur_material(o);
+	int y = arg[0][2] == 'y';
+
+	*(y ? &tm->have_rough_y : &tm->have_rough) = 1;
+	return parse_real(arg[1], arg[0], 0.0, 1e12,
+		y ? &tm->rough_y : &tm->rough, e);
+}
+
+static int
+mat_param(const tool_opt *o, char **arg, err_rec *e)
+{
+	tool_material *tm = cur_material(o);
+
+	if (tm->npset == TOOL_MAX_PSET)
+		return err_set(e, ERR_INPUT, "more than %d -p options",
+			TOOL_MAX_PSET);
+	tm->pname[tm->npset] = arg[1];
+	return parse_real(arg[2], arg[0], -1e300, 1e300,
+		&tm->pvalue[tm->npset++], e);
+}
+
+static int
+mat_metal(const tool_opt *o, char **arg, err_rec *e)
+{
+	(void)arg;
+	(void)e;
+	cur_material(o)->metal = 1;
+	return ERR_OK;
+}
+
+int
+tool_opt_budget(const tool_opt *o, char **arg, err_rec *e)
+{
+	double v;
+	int rc = parse_real(arg[1], arg[0], 1000.0, 1e12, &v, e);
+
+	if (rc == ERR_OK)
+		*(long *)o->dest = (long)v;
+	return rc;
+}
+
+void
+tool_material_opts(tool_material **cur, tool_opt *out)
+{
+	const tool_opt t[TOOL_MATERIAL_OPTS] = {
+		{ .name = "-m", .kind = TOOL_CALL, .nval = 1, .fn = mat_model,
+		  .metavar = "model", .help = "The reflection model (default "
+		  "ward-gmd; -list names them with their parameters)." },
+		{ .name = "-d", .kind = TOOL_CALL, .nval = 3, .numbers = 1,
+		  .fn = mat_colour, .metavar = "r g b", .help = "The colour C, "
+		  "each channel in [0, 1] (default 0.5 0.5 0.5)." },
+		{ .name = "-s", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
+		  .fn = mat_spec, .metavar = "spec", .help = "The specularity in "
+		  "[0, 1] (default 0.05; 1 for the models with Fresnel)." },
+		{ .name = "-r", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
+		  .fn = mat_rough, .metavar = "rough", .help = "The model's "
+		  "roughness parameter (alpha_x, exponent, m or alpha)." },
+		{ .name = "-ry", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
+		  .fn = mat_rough, .metavar = "rough", .help = "alpha_y of an "
+		  "anisotropic Ward form (default: alpha_x)." },
+		{ .name = "-p", .kind = TOOL_CALL, .nval = 2, .fn = mat_param,
+		  .metavar = "name value", .help = "Any model parameter by name "
+		  "(repeatable)." },
+		{ .name = "-metal", .kind = TOOL_CALL, .fn = mat_metal,
+		  .help = "Colour the highlight with C, as Radiance's metal." },
+	};
 	int k;
 
-	if (strcmp(a, "-m") == 0) {
-		if ((tm->model = tool_next(prog, argc, argv, i)) == NULL)
-			return -1;
-	} else if (strcmp(a, "-d") == 0) {
-		for (k = 0; k < 3; k++) {
-			const char *t = tool_next(prog, argc, argv, i);
-			err_rec e;
-
-			err_clear(&e);
-			if (t == NULL)
-				return -1;
-			if (parse_real(t, "-d", 0.0, 1.0, &tm->colour[k], &e)) {
-				tool_fail(prog, &e);
-				return -1;
-			}
-		}
-		tm->have_colour = 1;
-	} else if (strcmp(a, "-s") == 0) {
-		if (tool_real(prog, argc, argv, i, 0.0, 1.0, &tm->spec))
-			return -1;
-		tm->have_spec = 1;
-	} else if (strcmp(a, "-r") == 0) {
-		if (tool_real(prog, argc, argv, i, 0.0, 1e12, &tm->rough))
-			return -1;
-		tm->have_rough = 1;
-	} else if (strcmp(a, "-ry") == 0) {
-		if (tool_real(prog, argc, argv, i, 0.0, 1e12, &tm->rough_y))
-			return -1;
-		tm->have_rough_y = 1;
-	} else if (strcmp(a, "-p") == 0) {
-		const char *name = tool_next(prog, argc, argv, i);
-
-		if (name == NULL)
-			return -1;
-		if (tm->npset == TOOL_MAX_PSET) {
-			fprintf(stderr, "%s: too many -p options\n", prog);
-			return -1;
-		}
-		if (tool_real(prog, argc, argv, i, -1e300, 1e300,
-		    &tm->pvalue[tm->npset]))
-			return -1;
-		tm->pname[tm->npset++] = name;
-	} else if (strcmp(a, "-metal") == 0) {
-		tm->metal = 1;
-	} else {
-		return 0;
+	for (k = 0; k < TOOL_MATERIAL_OPTS; k++) {
+		out[k] = t[k];
+		out[k].dest = cur;
 	}
-	return 1;
+	memset(&out[k], 0, sizeof out[k]);
 }
 
 int

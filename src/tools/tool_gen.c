@@ -9,7 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/parse.h"
 #include "cal/cal.h"
 
 int
@@ -36,53 +35,39 @@ tool_gen_init(tool_gen *g, const char *const *params, int nparam,
 	return ERR_OK;
 }
 
-/* 1 when argv[*i] was -e or -f (loaded), 0 when it is neither, or a
- * negative status. */
+/* -e expr and -f file, loaded in their order on the command line */
 static int
-gen_option(tool_gen *g, int argc, char **argv, int *i, err_rec *e)
+gen_load(const tool_opt *o, char **arg, err_rec *e)
 {
-	const char *a = argv[*i];
-	int rc;
+	tool_gen *g = o->dest;
 
-	if (strcmp(a, "-e") != 0 && strcmp(a, "-f") != 0)
-		return 0;
-	if (*i + 1 >= argc)
-		return err_set(e, ERR_INPUT, "option %s needs a value", a);
-	*i += 1;
-	if (a[1] == 'e')
-		rc = cal_prog_load_string(g->prog, "-e expression", argv[*i], e);
-	else
-		rc = cal_prog_load_file(g->prog, argv[*i], e);
-	return rc == ERR_OK ? 1 : rc;
+	if (arg[0][1] == 'e')
+		return cal_prog_load_string(g->prog, "-e expression", arg[1], e);
+	return cal_prog_load_file(g->prog, arg[1], e);
 }
 
-int
-tool_gen_options(tool_gen *g, int argc, char **argv, int first,
-	double off[3], int *smooth, err_rec *e)
+void
+tool_gen_opts(tool_gen *g, double off[3], int *smooth, const char *smooth_help,
+	tool_opt *out)
 {
-	int k, c, rc;
+	const tool_opt t[TOOL_GEN_OPTS] = {
+		{ .name = "-e", .kind = TOOL_CALL, .nval = 1, .fn = gen_load,
+		  .dest = g, .metavar = "expr", .help = "Definitions in the .cal "
+		  "language (repeatable)." },
+		{ .name = "-f", .kind = TOOL_CALL, .nval = 1, .fn = gen_load,
+		  .dest = g, .metavar = "file", .help = "A .cal file of "
+		  "definitions, looked up in RAYPATH (repeatable)." },
+		{ .name = "-t", .kind = TOOL_REAL, .nval = 3, .lo = -1e30,
+		  .hi = 1e30, .dest = off, .metavar = "dx dy dz",
+		  .help = "Translate the surface." },
+		{ .name = "-s", .kind = TOOL_FLAG, .dest = smooth,
+		  .help = smooth_help },
+	};
+	int k;
 
-	for (k = first; k < argc; k++) {
-		rc = gen_option(g, argc, argv, &k, e);
-		if (rc < 0)
-			return rc;
-		if (rc > 0)
-			continue;
-		if (smooth != NULL && strcmp(argv[k], "-s") == 0) {
-			*smooth = 1;
-			continue;
-		}
-		if (strcmp(argv[k], "-t") != 0)
-			return err_set(e, ERR_INPUT, "unknown option '%s'", argv[k]);
-		for (c = 0; c < 3; c++) {
-			if (k + 1 >= argc)
-				return err_set(e, ERR_INPUT, "-t needs 3 values");
-			rc = parse_real(argv[++k], "-t", -1e30, 1e30, &off[c], e);
-			if (rc != ERR_OK)
-				return rc;
-		}
-	}
-	return ERR_OK;
+	for (k = 0; k < TOOL_GEN_OPTS; k++)
+		out[k] = t[k];
+	memset(&out[k], 0, sizeof out[k]);
 }
 
 int

@@ -27,74 +27,18 @@ typedef struct settings {
 	int format;
 	double exposure;
 	int allow_commands;
-	int stats;
+	int stats, defaults;
 	int rays;               /* -i: the ray mode */
 	int nfiles;
 	char **files;
 } settings;
 
-static void
-usage(FILE *fp)
-{
-	fprintf(fp,
-		"usage: %s [options] [scene.rad ...]\n"
-		"  -o file          picture (.hdr .pic .exr .png), repeatable; "
-		"default HDR on stdout\n"
-		"  -f hdr|exr|png   format, whatever the suffix\n"
-		"  -e factor        exposure (PNG pixels, HDR EXPOSURE=)\n"
-		"  -x n -y n        maximum resolution (512 512), reduced to the "
-		"view's aspect\n"
-		"  -vtv -vp x y z -vd x y z -vu x y z -vh deg -vv deg -vs s -vl l"
-		"\n  -vf file         view\n"
-		"  -s n             samples per pixel (1: pixel centres)\n"
-		"  -n n             threads (0: all processors)\n"
-		"  -ab n -ad n -av r g b   diffuse bounces, rays, ambient value\n"
-		"  -st s            specular sampling threshold (.15)\n"
-		"  -ls n            samples per area light (4, rounded to a square)"
-		"\n  -lr n -lw w      ray depth and weight limits (7, 1e-4)\n"
-		"  -seed n          random seed (0)\n"
-		"  -simulate needed|all  skip what the scene does not need "
-		"(default), or not\n"
-		"  -allow-commands  run !command lines of scene files\n"
-		"  -i               rays 'ox oy oz dx dy dz' on stdin, one "
-		"'r g b' radiance a line out\n"
-		"  -stats           rays by kind, what was switched off, time\n"
-		"  -defaults        print the settings and exit\n"
-		"  -h               this help\n", prog);
-}
-
 static int
 usage_error(const char *msg)
 {
-	fprintf(stderr, "%s: %s\n%s: try '%s -h'\n", prog, msg, prog, prog);
+	fprintf(stderr, "%s: %s\n%s: '%s --help' lists the options\n", prog,
+		msg, prog, prog);
 	return 1;
-}
-
-static int
-int_arg(int argc, char **argv, int *i, long lo, long hi, int *out,
-	err_rec *e)
-{
-	long v;
-
-	if (*i + 1 >= argc)
-		return err_set(e, ERR_INPUT, "%s needs a value", argv[*i]);
-	if (parse_long(argv[*i + 1], argv[*i], lo, hi, &v, e) != ERR_OK)
-		return ERR_INPUT;
-	*out = (int)v;
-	*i += 1;
-	return ERR_OK;
-}
-
-static int
-real_arg(int argc, char **argv, int *i, double lo, double hi, double *out,
-	err_rec *e)
-{
-	if (*i + 1 >= argc)
-		return err_set(e, ERR_INPUT, "%s needs a value", argv[*i]);
-	if (parse_real(argv[*i + 1], argv[*i], lo, hi, out, e) != ERR_OK)
-		return ERR_INPUT;
-	*i += 1;
-	return ERR_OK;
 }
 
 static void
@@ -111,126 +55,130 @@ print_defaults(const settings *s)
 		s->ro.simulate_all ? "all" : "needed");
 }
 
-/* 0 to go on, 1 done (help, defaults), negative: error in e. */
+/* A view option: render_view_option reads it with its words. */
 static int
-parse_args(settings *s, int argc, char **argv, err_rec *e)
+opt_view(const tool_opt *o, char **arg, err_rec *e)
 {
-	int i, rc, defaults = 0;
+	int rc = render_view_option(o->dest, o->nval + 1, arg, e);
 
-	for (i = 1; i < argc && argv[i][0] == '-' && argv[i][1] != '\0'; i++) {
-		const char *a = argv[i];
+	return rc < 0 ? rc : ERR_OK;
+}
 
-		if (strcmp(a, "--") == 0) {
-			i++;
-			break;
-		}
-		if (a[1] == 'v') {
-			rc = render_view_option(&s->view, argc - i, argv + i, e);
-			if (rc < 0)
-				return rc;
-			if (rc > 0) {
-				i += rc - 1;
-				continue;
-			}
-		}
-		rc = ERR_OK;
-		if (strcmp(a, "-h") == 0) {
-			usage(stdout);
-			return 1;
-		} else if (strcmp(a, "-defaults") == 0) {
-			defaults = 1;
-		} else if (strcmp(a, "-o") == 0) {
-			if (i + 1 >= argc)
-				return err_set(e, ERR_INPUT, "-o needs a file");
-			if (s->nout == VT_MAX_OUT)
-				return err_set(e, ERR_INPUT, "more than %d -o files",
-					VT_MAX_OUT);
-			s->out[s->nout++] = argv[++i];
-		} else if (strcmp(a, "-f") == 0) {
-			if (i + 1 >= argc)
-				return err_set(e, ERR_INPUT, "-f needs a format");
-			i++;
-			if (strcmp(argv[i], "hdr") == 0)
-				s->format = IMG_FORMAT_HDR;
-			else if (strcmp(argv[i], "exr") == 0)
-				s->format = IMG_FORMAT_EXR;
-			else if (strcmp(argv[i], "png") == 0)
-				s->format = IMG_FORMAT_PNG;
-			else
-				return err_set(e, ERR_INPUT, "-f: unknown format '%s' "
-					"(hdr, exr or png)", argv[i]);
-		} else if (strcmp(a, "-e") == 0) {
-			rc = real_arg(argc, argv, &i, 1e-30, 1e30, &s->exposure, e);
-		} else if (strcmp(a, "-x") == 0) {
-			rc = int_arg(argc, argv, &i, 1, IMG_MAX_DIM, &s->xres, e);
-		} else if (strcmp(a, "-y") == 0) {
-			rc = int_arg(argc, argv, &i, 1, IMG_MAX_DIM, &s->yres, e);
-		} else if (strcmp(a, "-s") == 0) {
-			rc = int_arg(argc, argv, &i, 1, 1 << 20, &s->ro.samples, e);
-		} else if (strcmp(a, "-n") == 0) {
-			rc = int_arg(argc, argv, &i, 0, 256, &s->ro.threads, e);
-		} else if (strcmp(a, "-ab") == 0) {
-			rc = int_arg(argc, argv, &i, 0, 100, &s->ro.ab, e);
-		} else if (strcmp(a, "-ad") == 0) {
-			rc = int_arg(argc, argv, &i, 1, 1 << 20, &s->ro.ad, e);
-		} else if (strcmp(a, "-av") == 0) {
-			int k;
+static int
+opt_seed(const tool_opt *o, char **arg, err_rec *e)
+{
+	double v;
+	int rc = parse_real(arg[1], arg[0], 0, 4294967295.0, &v, e);
 
-			for (k = 0; k < 3 && rc == ERR_OK; k++) {
-				if (i + 1 >= argc)
-					return err_set(e, ERR_INPUT, "-av needs 3 values");
-				rc = parse_real(argv[i + 1], "-av", 0, 1e30, &s->ro.av[k],
-					e);
-				i++;
-			}
-		} else if (strcmp(a, "-st") == 0) {
-			rc = real_arg(argc, argv, &i, 0, 1, &s->ro.st, e);
-		} else if (strcmp(a, "-ls") == 0) {
-			rc = int_arg(argc, argv, &i, 1, 1 << 16, &s->ro.light_samples,
-				e);
-		} else if (strcmp(a, "-lr") == 0) {
-			rc = int_arg(argc, argv, &i, 0, 1000, &s->ro.lr, e);
-		} else if (strcmp(a, "-lw") == 0) {
-			rc = real_arg(argc, argv, &i, 0, 0.999, &s->ro.lw, e);
-		} else if (strcmp(a, "-seed") == 0) {
-			double v;
+	if (rc == ERR_OK && v != (double)(unsigned long)v)
+		return err_set(e, ERR_INPUT, "-seed: '%s' is not a whole number",
+			arg[1]);
+	*(unsigned long *)o->dest = (unsigned long)v;
+	return rc;
+}
 
-			rc = real_arg(argc, argv, &i, 0, 4294967295.0, &v, e);
-			if (rc == ERR_OK && v != (double)(unsigned long)v)
-				rc = err_set(e, ERR_INPUT, "-seed: '%s' is not a whole "
-					"number", argv[i]);
-			s->ro.seed = (unsigned long)v;
-		} else if (strcmp(a, "-allow-commands") == 0) {
-			s->allow_commands = 1;
-		} else if (strcmp(a, "-simulate") == 0) {
-			if (i + 1 >= argc)
-				return err_set(e, ERR_INPUT, "-simulate needs 'needed' "
-					"or 'all'");
-			i++;
-			if (strcmp(argv[i], "all") == 0)
-				s->ro.simulate_all = 1;
-			else if (strcmp(argv[i], "needed") == 0)
-				s->ro.simulate_all = 0;
-			else
-				return err_set(e, ERR_INPUT, "-simulate: unknown value "
-					"'%s' (needed or all)", argv[i]);
-		} else if (strcmp(a, "-stats") == 0) {
-			s->stats = 1;
-		} else if (strcmp(a, "-i") == 0) {
-			s->rays = 1;
-		} else {
-			return err_set(e, ERR_INPUT, "unknown option '%s'", a);
-		}
-		if (rc != ERR_OK)
-			return rc;
-	}
-	s->files = argv + i;
-	s->nfiles = argc - i;
-	if (defaults) {
+#define VIEW_OPT(nm, n, mv, text) { .name = nm, .kind = TOOL_CALL, \
+	.nval = n, .numbers = n > 0, .fn = opt_view, .dest = &s->view, \
+	.metavar = mv, .help = text }
+
+/* 0 to go on, TOOL_DONE after the help or the defaults, or an exit
+ * status. */
+static int
+parse_args(settings *s, int argc, char **argv)
+{
+	const char *const formats[] = { "hdr", "exr", "png", NULL };
+	const int format_values[] = { IMG_FORMAT_HDR, IMG_FORMAT_EXR,
+		IMG_FORMAT_PNG };
+	const char *const simulate[] = { "needed", "all", NULL };
+	tool_opt opts[] = {
+		{ .name = "-o", .kind = TOOL_STRINGS, .dest = s->out,
+		  .max = VT_MAX_OUT, .seen = &s->nout, .metavar = "file",
+		  .help = "Write the picture (.hdr .pic .exr .png) to the file; "
+		  "repeatable (default: HDR on standard output)." },
+		{ .name = "-f", .kind = TOOL_CHOICE, .dest = &s->format,
+		  .choices = formats, .values = format_values,
+		  .metavar = "hdr|exr|png", .help = "The format, whatever the "
+		  "suffix." },
+		{ .name = "-e", .kind = TOOL_REAL, .nval = 1, .lo = 1e-30,
+		  .hi = 1e30, .dest = &s->exposure, .metavar = "factor",
+		  .help = "Exposure (PNG pixels, HDR EXPOSURE=)." },
+		{ .name = "-x", .kind = TOOL_INT, .lo = 1, .hi = IMG_MAX_DIM,
+		  .dest = &s->xres, .metavar = "n", .help = "Maximum horizontal "
+		  "resolution (512), reduced to the view's aspect." },
+		{ .name = "-y", .kind = TOOL_INT, .lo = 1, .hi = IMG_MAX_DIM,
+		  .dest = &s->yres, .metavar = "n", .help = "Maximum vertical "
+		  "resolution (512)." },
+		VIEW_OPT("-vtv", 0, NULL, "A perspective view (the only type)."),
+		VIEW_OPT("-vp", 3, "x y z", "The view point."),
+		VIEW_OPT("-vd", 3, "x y z", "The view direction."),
+		VIEW_OPT("-vu", 3, "x y z", "The view up vector."),
+		VIEW_OPT("-vh", 1, "deg", "The horizontal view angle."),
+		VIEW_OPT("-vv", 1, "deg", "The vertical view angle."),
+		VIEW_OPT("-vs", 1, "s", "The view shift, in view widths."),
+		VIEW_OPT("-vl", 1, "l", "The view lift, in view heights."),
+		{ .name = "-vf", .kind = TOOL_CALL, .nval = 1, .fn = opt_view,
+		  .dest = &s->view, .metavar = "file", .help = "View options "
+		  "from a file (a picture's VIEW= lines, or option lines)." },
+		{ .name = "-s", .kind = TOOL_INT, .lo = 1, .hi = 1 << 20,
+		  .dest = &s->ro.samples, .metavar = "n", .help = "Samples per "
+		  "pixel (1: pixel centres)." },
+		{ .name = "-n", .kind = TOOL_INT, .lo = 0, .hi = 256,
+		  .dest = &s->ro.threads, .metavar = "n", .help = "Threads (0: "
+		  "all processors)." },
+		{ .name = "-ab", .kind = TOOL_INT, .lo = 0, .hi = 100,
+		  .dest = &s->ro.ab, .metavar = "n", .help = "Diffuse "
+		  "bounces." },
+		{ .name = "-ad", .kind = TOOL_INT, .lo = 1, .hi = 1 << 20,
+		  .dest = &s->ro.ad, .metavar = "n", .help = "Ambient rays at the "
+		  "first bounce." },
+		{ .name = "-av", .kind = TOOL_REAL, .nval = 3, .lo = 0, .hi = 1e30,
+		  .dest = s->ro.av, .metavar = "r g b", .help = "The ambient "
+		  "value where bounces stop." },
+		{ .name = "-st", .kind = TOOL_REAL, .nval = 1, .lo = 0, .hi = 1,
+		  .dest = &s->ro.st, .metavar = "s", .help = "Specular sampling "
+		  "threshold (.15)." },
+		{ .name = "-ls", .kind = TOOL_INT, .lo = 1, .hi = 1 << 16,
+		  .dest = &s->ro.light_samples, .metavar = "n", .help = "Samples "
+		  "per area light (4, rounded to a square)." },
+		{ .name = "-lr", .kind = TOOL_INT, .lo = 0, .hi = 1000,
+		  .dest = &s->ro.lr, .metavar = "n", .help = "Ray depth limit "
+		  "(7; 0: none)." },
+		{ .name = "-lw", .kind = TOOL_REAL, .nval = 1, .lo = 0,
+		  .hi = 0.999, .dest = &s->ro.lw, .metavar = "w", .help = "Ray "
+		  "weight limit (1e-4)." },
+		{ .name = "-seed", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
+		  .fn = opt_seed, .dest = &s->ro.seed, .metavar = "n",
+		  .help = "Random seed (0)." },
+		{ .name = "-simulate", .kind = TOOL_CHOICE,
+		  .dest = &s->ro.simulate_all, .choices = simulate,
+		  .metavar = "needed|all", .help = "Skip what the scene does not "
+		  "need (the default), or not." },
+		{ .name = "-allow-commands", .kind = TOOL_FLAG,
+		  .dest = &s->allow_commands, .help = "Run the !command lines of "
+		  "scene files." },
+		{ .name = "-i", .kind = TOOL_FLAG, .dest = &s->rays,
+		  .help = "Ray mode: rays 'ox oy oz dx dy dz' on standard input, "
+		  "one 'r g b' radiance a line out." },
+		{ .name = "-stats", .kind = TOOL_FLAG, .dest = &s->stats,
+		  .help = "Print rays by kind, what was switched off, and the "
+		  "time." },
+		{ .name = "-defaults", .kind = TOOL_FLAG, .dest = &s->defaults,
+		  .help = "Print the settings and exit." },
+		{ .name = NULL }
+	};
+	const tool_cmd cmd = { .prog = "vtrace", .operands = "[scene.rad ...]",
+		.about = "Render a Radiance scene (standard input without files) to "
+		"a Radiance HDR, OpenEXR or PNG picture.", .opts = opts,
+		.max_ops = -1 };
+	int rc = tool_parse(&cmd, argc, argv, &s->files, &s->nfiles);
+
+	if (rc != 0)
+		return rc;
+	if (s->defaults) {
 		print_defaults(s);
-		return 1;
+		return TOOL_DONE;
 	}
-	return ERR_OK;
+	return 0;
 }
 
 static void
@@ -359,10 +307,11 @@ read_scene(const settings *s, scene *sc, render_ctx **c, err_rec *e)
 	return ERR_OK;
 }
 
-int
-main(int argc, char **argv)
+/* Render the picture of the parsed settings and write it. */
+static int
+render_picture(settings *sp, int argc, char **argv)
 {
-	settings s;
+	settings s = *sp;
 	scene sc;
 	render_ctx *c = NULL;
 	img_image im = { 0, 0, NULL };
@@ -370,27 +319,9 @@ main(int argc, char **argv)
 	err_rec e;
 	char view[600], viewline[620], *cmd = NULL;
 	const char *lines[2];
-	const char *raypath = getenv("RAYPATH");
 	int rc, i;
 
-	memset(&s, 0, sizeof s);
-	render_opts_default(&s.ro);
-	render_view_default(&s.view);
-	s.xres = s.yres = 512;
-	s.exposure = 1;
-	s.format = IMG_FORMAT_AUTO;
 	err_clear(&e);
-	rc = parse_args(&s, argc, argv, &e);
-	if (rc == 1)
-		return tool_close_stdout(prog);
-	if (rc < 0) {
-		err_print(stderr, prog, &e);
-		fprintf(stderr, "%s: try '%s -h'\n", prog, prog);
-		return err_exit_status(rc);
-	}
-	s.ro.raypath = raypath != NULL && raypath[0] ? raypath : ".";
-	if (s.rays)
-		return ray_mode(&s);
 	if (s.nout == 0 && isatty(STDOUT_FILENO))
 		return usage_error("will not write a picture to a terminal; "
 			"use -o file or redirect the output");
@@ -446,4 +377,28 @@ done:
 		return tool_fail(prog, &e);
 	}
 	return 0;
+}
+
+int
+main(int argc, char **argv)
+{
+	settings s;
+	const char *raypath = getenv("RAYPATH");
+	int rc;
+
+	memset(&s, 0, sizeof s);
+	render_opts_default(&s.ro);
+	render_view_default(&s.view);
+	s.xres = s.yres = 512;
+	s.exposure = 1;
+	s.format = IMG_FORMAT_AUTO;
+	rc = parse_args(&s, argc, argv);
+	if (rc == TOOL_DONE)
+		return tool_close_stdout(prog);
+	if (rc != 0)
+		return rc;
+	s.ro.raypath = raypath != NULL && raypath[0] ? raypath : ".";
+	rc = s.rays ? ray_mode(&s) : render_picture(&s, argc, argv);
+	free(s.files);
+	return rc;
 }

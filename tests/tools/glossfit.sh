@@ -215,11 +215,16 @@ bad like "-like takes its targets from the reference" -like phong -t d523-20 5
 
 # a missing value
 glossfit -t d523-20 >"$tmp/out" 2>"$tmp/err"
-[ $? -eq 1 ] && grep -q "glossfit: option -t needs a value after the instrument" "$tmp/err" ||
+[ $? -eq 1 ] && grep -q "glossfit: -t needs 2 values (id value), got 1" "$tmp/err" ||
 	fail "missing value: $(cat "$tmp/err")"
 
 # usage, system errors
 glossfit -h | grep -q '^usage: glossfit' || fail "-h"
+glossfit --help >"$tmp/help" || fail "--help"
+for o in -t -fit -range -like -match -i -F -hsum -w -b -o -n -u -regions \
+    -inner-regions -inner-at -H -list -m -d -s -r -p -metal; do
+	grep -q -- "^  $o " "$tmp/help" || fail "--help lacks $o"
+done
 glossfit -list | grep -q '^e430-doi' || fail "-list"
 glossfit -q >/dev/null 2>&1
 [ $? -eq 1 ] || fail "unknown option"

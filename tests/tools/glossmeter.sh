@@ -86,8 +86,10 @@ bad() {  # description, arguments...
 	glossmeter "$@" >"$tmp/out" 2>"$tmp/err"
 	rc=$?
 	[ "$rc" -eq 1 ] || fail "$what: exit $rc"
-	# one message (a usage error may add the usage lines after it)
-	[ "$(wc -l <"$tmp/err")" -eq 1 ] || grep -q '^usage:' "$tmp/err" ||
+	# one message (a usage error adds the hint to --help after it)
+	[ "$(wc -l <"$tmp/err")" -eq 1 ] ||
+		{ [ "$(wc -l <"$tmp/err")" -eq 2 ] &&
+		tail -1 "$tmp/err" | grep -q -- "'glossmeter --help' lists"; } ||
 		fail "$what: $(cat "$tmp/err")"
 	head -1 "$tmp/err" | grep -q '^glossmeter: ' ||
 		fail "$what: message '$(cat "$tmp/err")'"
@@ -110,8 +112,22 @@ bad "unknown parameter" -p beta 1
 bad "sweep of nothing" -sweep beta 0.1 1 3
 bad "fractional step count" -sweep rough 0.01 0.1 2.5
 
-# -h prints usage on stdout and succeeds
+# messages that name the option and the count
+glossmeter -d 0.5 0.5 2>"$tmp/err"
+grep -q '^glossmeter: -d needs 3 numbers, got 2$' "$tmp/err" ||
+	fail "-d count message: $(cat "$tmp/err")"
+glossmeter -q 2>"$tmp/err"
+grep -q '^glossmeter: unknown option -q$' "$tmp/err" ||
+	fail "unknown option message: $(cat "$tmp/err")"
+
+# -h and --help print the usage and every option with a sentence
 glossmeter -h | grep -q '^usage: glossmeter' || fail "-h"
+glossmeter --help >"$tmp/help" || fail "--help exited $?"
+for o in -m -d -s -r -ry -p -metal -i -F -b -w -sides -hsum -g -S -R -std \
+    -rot -tilt -sweep -lin -log -H -list; do
+	grep -q "^  $o[ ].*[A-Za-z]" "$tmp/help" || grep -q "^  $o\$" "$tmp/help" ||
+		fail "--help lacks $o"
+done
 
 echo "glossmeter.sh: $failures failures"
 [ "$failures" -eq 0 ]

@@ -69,5 +69,13 @@ pcompare -t x a.hdr a.hdr > /dev/null 2> err
 [ $? -eq 1 ] || fail "bad -t accepted"
 pcompare a.hdr > /dev/null 2> err
 [ $? -eq 1 ] || fail "one picture accepted"
+grep -q "2 operands expected (picture reference), got 1" err ||
+	fail "operand message: $(cat err)"
+pcompare a.hdr b.hdr -q -t 1 || fail "options after the pictures"
+pcompare -h > help || fail "-h"
+pcompare --help > help2 && cmp -s help help2 || fail "--help"
+for o in -t -m -w -q; do
+	grep -q -- "^  $o .*[a-z]" help || fail "--help lacks $o"
+done
 
 [ $fails -eq 0 ]

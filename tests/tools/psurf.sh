@@ -136,8 +136,14 @@ bad "undefined" m x 's' 't' 'f(s)' 2 2
 bad "m" m x 's' 't' '0' 0 2
 bad "unknown option" m x 's' 't' '0' 2 2 -q
 bad "unknown option" m x 's' 't' '0' 2 2 -s -q
-bad "-t: '-s' is not a number" m x 's' 't' '0' 2 2 -t 1 -s
+bad "-t needs 3 numbers, got 1" m x 's' 't' '0' 2 2 -t 1 -s
 psurf m x 's' 't' 2 2 > out 2> err
-[ $? -eq 1 ] && grep -q usage err || fail "too few arguments"
+[ $? -eq 1 ] && grep -q "7 operands expected (material name 'x(s,t)' 'y(s,t)' 'z(s,t)' m n), got 6" err ||
+	fail "too few arguments: $(cat err)"
+psurf -h > help || fail "-h"
+psurf --help > help2 && cmp -s help help2 || fail "--help"
+for o in -e -f -t -s; do
+	grep -q -- "^  $o .*[a-z]" help || fail "--help lacks $o"
+done
 
 [ $fails -eq 0 ]

@@ -78,13 +78,19 @@ bad "nseg" m x 't' 't' 0
 bad "nseg" m x 't' 't' 2x
 bad "undefined" m x 'zz(t)' 't' 4
 bad "z(t) expression" m x 't +' 't' 4
-bad "unknown option '-q'" m x 't' 't' 4 -q
-bad "-t needs 3 values" m x 't' 't' 4 -t 1 2
+bad "unknown option -q" m x 't' 't' 4 -q
+bad "-t needs 3 numbers, got 2" m x 't' 't' 4 -t 1 2
 bad "at t = 0" m x 'sqrt(t - .5)' 't' 4
 revolve m x 't' 't' 4 -f nope.cal > out 2> err
 [ $? -eq 2 ] && [ ! -s out ] && grep -q "nope.cal" err ||
 	fail "missing -f file: $(cat err)"
 revolve m x 't' > out 2> err
-[ $? -eq 1 ] && grep -q usage err || fail "too few arguments"
+[ $? -eq 1 ] && grep -q "5 operands expected (material name 'z(t)' 'r(t)' nseg), got 3" err ||
+	fail "too few arguments: $(cat err)"
+revolve -h > help || fail "-h"
+revolve --help > help2 && cmp -s help help2 || fail "--help"
+for o in -e -f -t -s; do
+	grep -q -- "^  $o .*[a-z]" help || fail "--help lacks $o"
+done
 
 [ $fails -eq 0 ]

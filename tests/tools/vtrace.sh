@@ -136,12 +136,21 @@ printf '0 0 1 0 0 -1\n' | vtrace -i > /dev/null 2> err
 # usage errors and missing files
 vtrace -x 0 -o u.hdr s.rad 2> err; [ $? -eq 1 ] || fail "-x 0 accepted"
 vtrace -bogus s.rad 2> err; [ $? -eq 1 ] || fail "unknown option accepted"
-grep -q "unknown option '-bogus'" err || fail "unknown option message"
+grep -q "unknown option -bogus" err || fail "unknown option message"
+vtrace s.rad -x 8 -y 8 -o after.hdr || fail "options after the scene"
+[ -s after.hdr ] || fail "options after the scene: no picture"
+vtrace -vp 1 2 -o u.hdr s.rad 2> err
+grep -q "vtrace: -vp needs 3 numbers, got 2" err || fail "-vp count message"
 vtrace -vtl -o u.hdr s.rad 2> err; [ $? -eq 1 ] || fail "-vtl accepted"
 vtrace -o u.hdr missing.rad 2> err; [ $? -eq 2 ] || fail "missing file status"
 grep -q "cannot open 'missing.rad'" err || fail "missing file message"
 vtrace -h > help.txt || fail "-h"
 grep -q '^usage: vtrace' help.txt || fail "-h text"
+vtrace --help > help.txt || fail "--help"
+for o in -o -f -e -x -y -vp -vd -vu -vh -vv -vf -s -n -ab -ad -av -st -ls \
+    -lr -lw -seed -simulate -allow-commands -stats -defaults; do
+	grep -q -- "^  $o" help.txt || fail "--help lacks $o"
+done
 
 [ $fails -eq 0 ] && echo "vtrace: all checks passed"
 [ $fails -eq 0 ]
