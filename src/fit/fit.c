@@ -276,6 +276,8 @@ take_reading(fitter *f, int L, const brdf_inst *b, int stage,
 		return rc;
 	f->evals += r->evals;
 	f->readings++;
+	if (r->status == METER_UNDEFINED)
+		return err_set(e, ERR_INPUT, "%s: %s", t->ins->id, r->note);
 	if (r->status != CUB_CONVERGED || !isfinite(r->value))
 		return err_set(e, ERR_LIMIT, "%s: a reading did not converge "
 			"within %ld model evaluations", t->ins->id,

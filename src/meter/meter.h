@@ -12,6 +12,16 @@
  *     Phi(rho) = int_S int_R rho(s, r) (s.n) (r.n) dw_r dw_s
  * The black-glass standard (index std_ior, an exact Fresnel mirror) is
  * integrated through the same apertures.  Gloss = 100 Phi / Phi_std.
+ *
+ * A tilted sample (geom.tilt) is measured as an instrument measures a
+ * sample that does not lie flat: source and receptors stay where the
+ * instrument holds them, the sample's normal turns by the tilt in the
+ * plane of incidence, and the standard was measured level (calibration).
+ * Gloss and haze are then the fluxes through the fixed receptors in
+ * percent of the level standard's, and DOI compares the sample's own
+ * fluxes through the fixed specular and side receptors; a tilt of a few
+ * tenths of a degree moves a sharp image off the narrow DOI receptor,
+ * and the DOI of an image that misses it altogether is undefined.
  */
 #ifndef GONIO_METER_H
 #define GONIO_METER_H
@@ -78,13 +88,35 @@ typedef struct meter_opts {
 /* Defaults: rel_tol 1e-5, abs_tol 1e-3 GU, 5e7 evaluations. */
 void meter_opts_init(meter_opts *o);
 
+/* What became of a reading. */
+enum meter_status {
+	METER_CONVERGED = CUB_CONVERGED,  /* within its tolerances */
+	METER_BUDGET = CUB_BUDGET,        /* the evaluation budget ran out */
+	METER_UNDEFINED = 2               /* the reading has no meaning here:
+	                                   * see meter_reading.note */
+};
+
+/*
+ * A reading.  Only a METER_CONVERGED reading is one: its value, error and
+ * sides are finite.  Otherwise note says what happened, and value, err
+ * and side may be NaN (an unfinished or undefined number) or a partial
+ * estimate.  A reading is METER_UNDEFINED when a number it divides by is
+ * too small to mean anything -- the specular flux of a DOI reading below
+ * METER_MIN_REFERENCE of the standard's -- or when its value or error is
+ * not finite.
+ */
 typedef struct meter_reading {
 	double value;           /* GU (or haze units) */
 	double err;             /* estimated absolute error of value */
 	double side[2];         /* haze/DOI: [0] +offset (toward source), [1] -offset */
 	long evals;             /* integrand evaluations, all fluxes included */
-	int status;             /* CUB_CONVERGED or CUB_BUDGET */
+	int status;             /* enum meter_status */
+	char note[160];         /* why, when status is not METER_CONVERGED */
 } meter_reading;
+
+/* Smallest specular flux, relative to the standard's, a DOI reading
+ * divides by (a receptor reading 1e-4 GU sees no image to judge). */
+#define METER_MIN_REFERENCE 1e-6
 
 /* Reusable workspaces for the nested integration. */
 typedef struct meter_work {

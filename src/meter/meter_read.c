@@ -5,6 +5,8 @@
 #include "meter.h"
 
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "base/num.h"
@@ -40,8 +42,29 @@ static void
 account(meter_reading *r, long evals, int status)
 {
 	r->evals += evals;
-	if (status != CUB_CONVERGED)
-		r->status = CUB_BUDGET;
+	if (status != CUB_CONVERGED && r->status == METER_CONVERGED) {
+		r->status = METER_BUDGET;
+		snprintf(r->note, sizeof r->note, "evaluation budget spent; "
+			"the reading has not converged");
+	}
+}
+
+/* Mark r undefined: no number, and why. */
+static void
+undefined(meter_reading *r, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+
+static void
+undefined(meter_reading *r, const char *fmt, ...)
+{
+	va_list ap;
+
+	r->status = METER_UNDEFINED;
+	r->value = r->err = NUM_NAN;
+	r->side[0] = r->side[1] = NUM_NAN;
+	va_start(ap, fmt);
+	vsnprintf(r->note, sizeof r->note, fmt, ap);
+	va_end(ap);
 }
 
 /* Budget left for the next flux of a reading. */
@@ -166,8 +189,13 @@ read_doi(const meter_geom *g, double offset, const brdf_inst *b,
 		r->err = NUM_INF;
 		return ERR_OK;
 	}
-	if (!(rs > 0.0))
-		return err_set(e, ERR_INPUT, "no specular flux: DOI is undefined");
+	/* at the level of stray tails R_s is no image to compare the sides
+	 * with (a white diffuser sends 4e-4 of the standard's flux) */
+	if (!(rs >= METER_MIN_REFERENCE * fs)) {
+		undefined(r, "DOI is undefined: specular flux %.2g of the "
+			"standard's", rs / fs);
+		return ERR_OK;
+	}
 	/* the sides in percent of R_s */
 	rc = read_sides(g, offset, b, o, w, rs, ers, abs_flux, r, err_side, e);
 	if (rc != ERR_OK)
@@ -188,7 +216,7 @@ meter_read(const meter_instrument *ins, const meter_geom *geom,
 	int rc;
 
 	memset(out, 0, sizeof *out);
-	out->status = CUB_CONVERGED;
+	out->status = METER_CONVERGED;
 	out->side[0] = out->side[1] = NUM_NAN;
 	if (!(o->rel_tol > 0.0 && o->rel_tol < 1.0) || !(o->abs_tol >= 0.0))
 		return err_set(e, ERR_INPUT, "tolerance out of range");
@@ -225,7 +253,9 @@ meter_read(const meter_instrument *ins, const meter_geom *geom,
 			out->value = NUM_NAN;
 			out->err = NUM_INF;
 			out->evals = g60.evals;
-			out->status = CUB_BUDGET;
+			out->status = METER_BUDGET;
+			snprintf(out->note, sizeof out->note, "evaluation "
+				"budget spent on G60; nothing left for G20");
 			break;
 		}
 		rc = meter_read(i20, &geo20, b, &left, w, &g20, e);
@@ -234,14 +264,24 @@ meter_read(const meter_instrument *ins, const meter_geom *geom,
 		out->value = g60.value - g20.value;
 		out->err = g60.err + g20.err;
 		out->evals = g60.evals + g20.evals;
-		out->status = g60.status == CUB_CONVERGED &&
-			g20.status == CUB_CONVERGED ? CUB_CONVERGED : CUB_BUDGET;
+		/* the worse of the two, with its reason */
+		if (g20.status > g60.status)
+			g60 = g20;
+		out->status = g60.status;
+		memcpy(out->note, g60.note, sizeof out->note);
 		break;
 	}
 	default:
 		rc = err_set(e, ERR_INPUT, "unknown instrument kind");
 	}
-	if (rc == ERR_OK && out->status != CUB_CONVERGED && !isfinite(out->value))
+	if (rc != ERR_OK)
+		return rc;
+	if (out->status == METER_CONVERGED &&
+	    (!isfinite(out->value) || !isfinite(out->err) ||
+	    ((ins->kind == METER_HAZE || ins->kind == METER_DOI) &&
+	    !(isfinite(out->side[0]) && isfinite(out->side[1])))))
+		undefined(out, "the reading is not a finite number");
+	else if (out->status == METER_BUDGET && !isfinite(out->value))
 		out->err = NUM_INF;
-	return rc;
+	return ERR_OK;
 }

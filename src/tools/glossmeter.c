@@ -140,7 +140,21 @@ list_instruments(void)
 static const char *
 status_name(int status)
 {
-	return status == CUB_CONVERGED ? "converged" : "budget";
+	return status == METER_CONVERGED ? "converged" :
+	    status == METER_BUDGET ? "budget" : "undefined";
+}
+
+/* v in width columns with prec digits, %f (fixed) or %g, or a dash when
+ * it is not finite. */
+static void
+print_num(double v, int width, int prec, int fixed)
+{
+	if (!isfinite(v))
+		printf("%*s", width, "-");
+	else if (fixed)
+		printf("%*.*f", width, prec, v);
+	else
+		printf("%*.*g", width, prec, v);
 }
 
 static int has_sides(const meter_instrument *m)
@@ -178,31 +192,43 @@ print_readings(const selection *sel, const brdf_inst *b, const meter_opts *o,
 		err_clear(&e);
 		if ((rc = meter_read(m, &m->geom, b, o, &w, &r, &e)) != ERR_OK)
 			break;
-		if (r.status != CUB_CONVERGED) {
-			fprintf(stderr, "%s: %s: evaluation budget spent; the "
-			    "reading has not converged\n", prog, m->id);
+		if (r.status != METER_CONVERGED) {
+			fprintf(stderr, "%s: %s: %s\n", prog, m->id, r.note);
 			*unconverged = 1;
 		}
 		if (human) {
-			printf("%-10s %-32s %12.4f %10.2g %10ld%s\n", m->id,
-			    m->title, r.value, r.err, r.evals,
-			    r.status == CUB_CONVERGED ? "" : "  (budget spent)");
-			if (o->sides && has_sides(m))
-				printf("%-10s %-32s %12.4f\n%-10s %-32s %12.4f\n",
-				    "", "  side toward the source", r.side[0],
-				    "", "  side away from the source", r.side[1]);
+			printf("%-10s %-32s ", m->id, m->title);
+			print_num(r.value, 12, 4, 1);
+			printf(" ");
+			print_num(r.err, 10, 2, 0);
+			printf(" %10ld%s\n", r.evals, r.status == METER_CONVERGED ?
+			    "" : r.status == METER_BUDGET ? "  (budget spent)" :
+			    "  (undefined)");
+			if (o->sides && has_sides(m)) {
+				printf("%-10s %-32s ", "", "  side toward the source");
+				print_num(r.side[0], 12, 4, 1);
+				printf("\n%-10s %-32s ", "", "  side away from the source");
+				print_num(r.side[1], 12, 4, 1);
+				printf("\n");
+			}
 		} else {
-			printf("%s\t%s\t%.6f\t%.3g\t%ld\t%s\t", m->id,
-			    m->column, r.value, r.err, r.evals,
-			    status_name(r.status));
+			printf("%s\t%s\t", m->id, m->column);
+			print_num(r.value, 0, 6, 1);
+			printf("\t");
+			print_num(r.err, 0, 3, 0);
+			printf("\t%ld\t%s\t", r.evals, status_name(r.status));
 			if (m->kind == METER_HAZE_INDEX && fresnel_applied(b, o))
 				printf("-");    /* two angles, two factors */
 			else
 				printf("%.6g", fresnel_applied(b, o) ?
 				    num_fresnel_dielectric(m->geom.std_ior,
 				    cos(m->geom.theta * NUM_DEGREE)) : 1.0);
-			if (o->sides && has_sides(m))
-				printf("\t%.6f\t%.6f", r.side[0], r.side[1]);
+			if (o->sides && has_sides(m)) {
+				printf("\t");
+				print_num(r.side[0], 0, 6, 1);
+				printf("\t");
+				print_num(r.side[1], 0, 6, 1);
+			}
 			else if (o->sides)
 				printf("\t-\t-");
 			printf("\n");
@@ -310,13 +336,15 @@ print_sweep(const selection *sel, const brdf_inst *base, const sweep *sw,
 			    &w, &r, &e);
 			if (rc != ERR_OK)
 				break;
-			if (r.status != CUB_CONVERGED) {
-				fprintf(stderr, "%s: %s at %s = %g: evaluation "
-				    "budget spent\n", prog, sel->ins[i].id,
-				    sw->param, v);
+			if (r.status != METER_CONVERGED) {
+				fprintf(stderr, "%s: %s at %s = %g: %s\n", prog,
+				    sel->ins[i].id, sw->param, v, r.note);
 				*unconverged = 1;
 			}
-			printf("\t%.6f\t%.3g", r.value, r.err);
+			printf("\t");
+			print_num(r.value, 0, 6, 1);
+			printf("\t");
+			print_num(r.err, 0, 3, 0);
 		}
 		printf("\n");
 	}

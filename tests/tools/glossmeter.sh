@@ -80,6 +80,18 @@ awk -F '\t' 'NR == 6 { exit !($1 == 0.1) } ' "$tmp/sweep.tsv" || fail "sweep end
 glossmeter -g 80 -R 30 10 -s 0.05 -r 0.05 >"$tmp/hz.tsv" || fail "horizon receptor exited $?"
 grep -q 'custom.*converged' "$tmp/hz.tsv" || fail "custom geometry"
 
+# ---- an undefined reading: a status, a reason, no number, exit 1 -------------
+# a sharp lobe tilted 9 degrees misses the DOI receptor altogether
+glossmeter -m phong -i e430-doi -r 8000 -s 1 -tilt -9 -sides >"$tmp/un.tsv" \
+	2>"$tmp/un.err"
+rc=$?
+[ "$rc" -eq 1 ] || fail "undefined DOI: exit $rc"
+grep -qi 'nan\|inf' "$tmp/un.tsv" && fail "undefined DOI prints $(cat "$tmp/un.tsv")"
+awk -F '\t' 'NR == 2 { exit !($3 == "-" && $4 == "-" && $6 == "undefined" &&
+	$8 == "-" && $9 == "-") }' "$tmp/un.tsv" || fail "undefined DOI row: $(cat "$tmp/un.tsv")"
+grep -q "^glossmeter: e430-doi: DOI is undefined: specular flux .* of the standard's$" \
+	"$tmp/un.err" || fail "undefined DOI message: $(cat "$tmp/un.err")"
+
 # ---- bad input: one message, exit 1, nothing on stdout ------------------------
 bad() {  # description, arguments...
 	what=$1; shift

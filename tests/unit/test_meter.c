@@ -488,6 +488,149 @@ test_custom_instrument(void **state)
 	meter_work_free(&w);
 }
 
+/*
+ * The flux of a lobe (s = 1, black base: rho = f) through a source and a
+ * receptor aperture by a 16^4 Gauss-Legendre product over both tangent
+ * planes, directions built here: a second method for tilted samples.
+ * The receptor is centred at polar angle theta - offset; the sample's
+ * normal is tilted by tilt in the plane of incidence.
+ */
+static double
+brute_flux(const meter_geom *g, double offset, double tilt,
+	const brdf_inst *b)
+{
+	static const double x8[8] = { 0.0950125098376374, 0.2816035507792589,
+		0.4580167776572274, 0.6178762444026438, 0.7554044083550030,
+		0.8656312023878318, 0.9445750230732326, 0.9894009349916499 };
+	static const double w8[8] = { 0.1894506104550685, 0.1826034150449236,
+		0.1691565193950025, 0.1495959888165767, 0.1246289712555339,
+		0.0951585116824928, 0.0622535239386479, 0.0271524594117541 };
+	double x16[16], w16[16], t = tilt * NUM_DEGREE, sum = 0.0;
+	double ts = -g->theta * NUM_DEGREE, tr = (g->theta - offset) * NUM_DEGREE;
+	double hs[2], hr[2];
+	vec3 n = v3(sin(t), 0, cos(t)), tx = v3(cos(t), 0, -sin(t)), ty = v3(0, 1, 0);
+	vec3 cs = v3(sin(ts), 0, cos(ts)), cr = v3(sin(tr), 0, cos(tr));
+	vec3 es = v3_cross(ty, cs), er = v3_cross(ty, cr);
+	int i, j, k, l;
+
+	for (i = 0; i < 8; i++) {
+		x16[i] = -x8[i];
+		x16[8 + i] = x8[i];
+		w16[i] = w16[8 + i] = w8[i];
+	}
+	for (k = 0; k < 2; k++) {
+		hs[k] = tan(0.5 * g->src[k] * NUM_DEGREE);
+		hr[k] = tan(0.5 * g->rec[k] * NUM_DEGREE);
+	}
+	for (i = 0; i < 16; i++)
+		for (j = 0; j < 16; j++) {
+			double sx = x16[i] * hs[0], sy = x16[j] * hs[1];
+			double qs = 1 + sx * sx + sy * sy;
+			vec3 s = v3_add(cs, v3_add(v3_scale(es, sx), v3_scale(ty, sy)));
+			vec3 sl;
+
+			v3_normalize(&s);
+			sl = v3(v3_dot(s, tx), v3_dot(s, ty), v3_dot(s, n));
+			for (k = 0; k < 16; k++)
+				for (l = 0; l < 16; l++) {
+					double rx = x16[k] * hr[0], ry = x16[l] * hr[1];
+					double qr = 1 + rx * rx + ry * ry;
+					vec3 r = v3_add(cr, v3_add(v3_scale(er, rx),
+						v3_scale(ty, ry)));
+					vec3 rl;
+
+					v3_normalize(&r);
+					rl = v3(v3_dot(r, tx), v3_dot(r, ty), v3_dot(r, n));
+					sum += w16[i] * w16[j] * w16[k] * w16[l] *
+						b->model->lobe(b->p, sl, rl) * sl.z * rl.z /
+						(qs * sqrt(qs) * qr * sqrt(qr));
+				}
+		}
+	return sum * hs[0] * hs[1] * hr[0] * hr[1];
+}
+
+/*
+ * REQ-TILT: on a tilted sample the apertures stay put and the standard
+ * stays level (meter.h): gloss and haze are the fluxes through the fixed
+ * receptors in percent of the level standard's, DOI compares the
+ * sample's own fluxes, all as a brute-force product rule finds them.
+ */
+static void
+test_tilted_readings(void **state)
+{
+	static const double tilts[] = { -1.5, 0.8 };
+	brdf_inst b = material("ward-gmd", "alpha_x", 0.1, 1.0);
+	meter_opts o;
+	size_t k;
+
+	(void)state;
+	b.colour[0] = b.colour[1] = b.colour[2] = 0.0;
+	meter_opts_init(&o);
+	o.rel_tol = 1e-9;
+	o.abs_tol = 0.0;
+	for (k = 0; k < 2; k++) {
+		const meter_instrument *g60 = meter_instrument_find("d523-60");
+		const meter_instrument *h2 = meter_instrument_find("e430-h2");
+		const meter_instrument *doi = meter_instrument_find("e430-doi");
+		meter_geom g;
+		meter_reading r;
+		double expect, spec;
+
+		g = g60->geom;
+		g.tilt = tilts[k];
+		r = read_at("d523-60", &g, &b, &o);
+		expect = 100.0 * brute_flux(&g60->geom, 0.0, tilts[k], &b) /
+			mirror_flux(&g60->geom, 0.0, 1.567);
+		assert_close(r.value, expect, 0, 1e-8);
+		g = h2->geom;
+		g.tilt = tilts[k];
+		r = read_at("e430-h2", &g, &b, &o);
+		expect = 50.0 * (brute_flux(&h2->geom, 2.0, tilts[k], &b) +
+			brute_flux(&h2->geom, -2.0, tilts[k], &b)) /
+			mirror_flux(&h2->geom, 0.0, 1.567);
+		assert_close(r.value, expect, 0, 1e-8);
+		g = doi->geom;
+		g.tilt = tilts[k];
+		r = read_at("e430-doi", &g, &b, &o);
+		spec = brute_flux(&doi->geom, 0.0, tilts[k], &b);
+		expect = 100.0 - 50.0 * (brute_flux(&doi->geom, 0.3, tilts[k], &b) +
+			brute_flux(&doi->geom, -0.3, tilts[k], &b)) / spec;
+		assert_close(r.value, expect, 1e-7, 1e-8);
+		/* and the tilt matters: it is not the level reading */
+		assert_true(fabs(r.value - read_at("e430-doi", NULL, &b,
+			&o).value) > 1e-4);
+	}
+}
+
+/* A DOI whose specular receptor misses the image is undefined, never a
+ * number: a sharp Phong lobe tilted 9 degrees away. */
+static void
+test_undefined_doi(void **state)
+{
+	const meter_instrument *ins = meter_instrument_find("e430-doi");
+	brdf_inst b = material("phong", "exponent", 8000, 1.0);
+	meter_geom g = ins->geom;
+	meter_opts o;
+	meter_work w;
+	meter_reading r;
+	err_rec e;
+
+	(void)state;
+	meter_opts_init(&o);
+	meter_work_init(&w);
+	g.tilt = -9.0;
+	assert_int_equal(meter_read(ins, &g, &b, &o, &w, &r, &e), ERR_OK);
+	assert_int_equal(r.status, METER_UNDEFINED);
+	assert_non_null(strstr(r.note, "DOI is undefined: specular flux"));
+	assert_true(isnan(r.value) && isnan(r.side[0]) && isnan(r.side[1]));
+	/* untilted, the same lobe has a DOI (its 0.6 deg width spills into
+	 * the 0.3 deg side receptors: about 10) */
+	assert_int_equal(meter_read(ins, NULL, &b, &o, &w, &r, &e), ERR_OK);
+	assert_int_equal(r.status, METER_CONVERGED);
+	assert_true(r.value > 5.0 && r.value < 15.0);
+	meter_work_free(&w);
+}
+
 static void
 test_bad_geometry(void **state)
 {
@@ -552,6 +695,8 @@ main(void)
 		cmocka_unit_test(test_sample_rotation),
 		cmocka_unit_test(test_plane_symmetry),
 		cmocka_unit_test(test_custom_instrument),
+		cmocka_unit_test(test_tilted_readings),
+		cmocka_unit_test(test_undefined_doi),
 		cmocka_unit_test(test_bad_geometry),
 		cmocka_unit_test(test_budget_reported),
 	};
