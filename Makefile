@@ -7,11 +7,13 @@
 #   make demo       standard readings of example materials into out/
 #   make bench      accuracy-versus-cost tables
 #   make figures    data and plots into out/figures
-#   make install    PREFIX, DESTDIR honoured
+#   make install    tools, library, headers, gonio.pc, man pages, cal/;
+#                   PREFIX, DESTDIR honoured (make uninstall likewise)
 #
 # Sources are found by wildcard: a library module is a folder under src/,
 # a tool is src/tools/NAME.c (helpers shared by tools: src/tools/tool_*.c),
-# a unit test is tests/unit/test_NAME.c, a tool test tests/tools/NAME.sh.
+# a unit test is tests/unit/test_NAME.c, a tool test tests/tools/NAME.sh,
+# a program using the installed library examples/NAME.c (make check).
 
 include config.mk
 
@@ -28,11 +30,31 @@ TEST_COMMON := $(sort $(wildcard tests/unit/testutil*.c))
 BENCH_SRC   := $(sort $(wildcard tests/bench/bench_*.c))
 BENCHES     := $(patsubst tests/bench/%.c,%,$(BENCH_SRC))
 MANS        := $(sort $(wildcard man/*.[1-9]))
+MAN1        := $(filter %.1,$(MANS))
+MAN3        := $(filter %.3,$(MANS))
+
+# The library's version: SOVERSION changes with every incompatible change
+# of the public headers or of what their functions do.
+VERSION     = 0.1.0
+SOVERSION   = 0
+# What a program using the library includes (as <gonio/meter.h>, ...):
+# installed flat under $(INCLUDEDIR)/gonio, their includes of each other
+# made relative to that folder.  Every other header is internal.
+PUBLIC_H    := src/base/err.h src/base/num.h src/cubature/cub.h \
+	       src/models/brdf.h src/meter/meter.h src/fit/fit.h \
+	       src/colour/lab.h src/colour/flop.h src/colour/coat.h \
+	       src/cal/cal.h src/image/img.h
 
 LIB_OBJ         := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)
 TOOL_COMMON_OBJ := $(TOOL_COMMON:%.c=$(BUILD)/obj/%.o)
 TEST_COMMON_OBJ := $(TEST_COMMON:%.c=$(BUILD)/obj/%.o)
+PIC_OBJ         := $(LIB_SRC:%.c=$(BUILD)/pic/%.o)
 LIB             := $(BUILD)/libgonio.a
+SONAME          := libgonio.so.$(SOVERSION)
+SHLIB           := $(BUILD)/libgonio.so.$(VERSION)
+INC_DIR         := $(BUILD)/include/gonio
+INC             := $(addprefix $(INC_DIR)/,$(notdir $(PUBLIC_H)) gonio.h)
+PC              := $(BUILD)/gonio.pc
 BINS            := $(TOOLS:%=$(BUILD)/bin/%)
 TEST_BINS       := $(TESTS:%=$(BUILD)/tests/%)
 BENCH_BINS      := $(BENCHES:%=$(BUILD)/bench/%)
@@ -50,17 +72,17 @@ DEP_CFLAGS = $(eval DEP_CFLAGS := $(call pkg_query,--cflags $(PKGS)))$(DEP_CFLAG
 DEP_LIBS   = $(eval DEP_LIBS := $(call pkg_query,--libs $(PKGS)))$(DEP_LIBS)
 TEST_LIBS  = $(eval TEST_LIBS := $(call pkg_query,--libs cmocka))$(TEST_LIBS)
 
-ALL_CFLAGS  = $(WARN) -D_POSIX_C_SOURCE=200809L -Isrc -pthread \
+ALL_CFLAGS  = $(WARN) -D_POSIX_C_SOURCE=200809L -Isrc -I$(BUILD)/gen -pthread \
 	      $(DEP_CFLAGS) $(CFLAGS) $(EXTRA_CFLAGS)
 ALL_LDFLAGS = -pthread $(LDFLAGS) $(EXTRA_LDFLAGS)
 
 .PHONY: FORCE all deps deps-check check unit-tests tool-tests man-lint man-examples \
-	regress sanitize valgrind demo bench figures install uninstall clean bless
+	install-check regress sanitize valgrind demo bench figures install uninstall clean bless
 .SUFFIXES:
 # Objects are intermediate files of the pattern rules; keep them.
 .SECONDARY:
 
-all: $(BINS)
+all: $(LIB) $(SHLIB) $(INC) $(PC) $(BINS)
 
 deps:
 	@scripts/deps build
@@ -71,14 +93,24 @@ deps-check:
 # `make V=1` shows the full commands.
 Q = $(if $(V),,@)
 
-# The compiler and its flags, recorded so that changing them (`make
-# CC=clang`, another CFLAGS) rebuilds the objects; the file is rewritten
-# only when they differ.
-BUILD_FLAGS = $(CC) $(ALL_CFLAGS) | $(CC) $(ALL_LDFLAGS)
+# Files that record settings are written as $@.new and replace $@ only
+# when they differ, so what depends on them is rebuilt only then.
+# $(call update_file,'LINE' ...) is such a recipe.
+replace_changed = if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
+update_file = @mkdir -p $(dir $@); printf '%s\n' $(1) >$@.new; $(replace_changed)
+quote = '$(subst ','\'',$(1))'
+
+# The compiler and its flags: changing them (`make CC=clang`, another
+# CFLAGS) rebuilds the objects.
 $(BUILD)/flags: FORCE
-	@mkdir -p $(dir $@)
-	@printf '%s\n' '$(subst ','\'',$(BUILD_FLAGS))' >$@.new; \
-	if cmp -s $@.new $@; then rm -f $@.new; else mv -f $@.new $@; fi
+	$(call update_file,$(call quote,$(CC) $(ALL_CFLAGS) | $(CC) $(ALL_LDFLAGS)))
+
+# The installed folders the tools search for .cal files (tool_path.c):
+# `make install PREFIX=...` rebuilds the one object that holds them.
+$(BUILD)/gen/tool_paths.h: FORCE
+	$(call update_file,$(call quote,#define TOOL_BINDIR "$(patsubst %/,%,$(BINDIR))") \
+		$(call quote,#define TOOL_CALDIR "$(SHAREDIR)/cal"))
+$(BUILD)/obj/src/tools/tool_path.o: $(BUILD)/gen/tool_paths.h
 
 FORCE:
 
@@ -87,10 +119,51 @@ $(BUILD)/obj/%.o: %.c $(BUILD)/flags
 	@$(if $(V),,echo "  CC      $<")
 	$(Q)$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
 
+# The shared library's objects are position-independent; the static
+# library and the tools keep the plain ones.
+$(BUILD)/pic/%.o: %.c $(BUILD)/flags
+	@mkdir -p $(dir $@)
+	@$(if $(V),,echo "  CC -fPIC $<")
+	$(Q)$(CC) $(ALL_CFLAGS) -fPIC -MMD -MP -c $< -o $@
+
 $(LIB): $(LIB_OBJ)
 	@mkdir -p $(dir $@)
 	$(Q)rm -f $@
 	$(Q)$(AR) rcs $@ $(LIB_OBJ)
+
+# libgonio.so.VERSION with soname libgonio.so.SOVERSION, and the links a
+# program finds it by at run time (soname) and at link time (-lgonio).
+$(SHLIB): $(PIC_OBJ) $(BUILD)/flags
+	@$(if $(V),,echo "  LD      $@")
+	$(Q)$(CC) -shared -Wl,-soname,$(SONAME) -Wl,--no-undefined \
+		$(ALL_LDFLAGS) -o $@ $(PIC_OBJ) $(DEP_LIBS) -lm
+	$(Q)ln -sf $(notdir $@) $(BUILD)/$(SONAME)
+	$(Q)ln -sf $(SONAME) $(BUILD)/libgonio.so
+
+# A public header as installed: `#include "meter/meter.h"` becomes
+# `#include "meter.h"`, found next to it in include/gonio.
+define public_header
+$(INC_DIR)/$(notdir $(1)): $(1)
+	@mkdir -p $$(dir $$@)
+	$$(Q)sed 's|^#include "[a-z]*/\([a-z_]*\.h\)"|#include "\1"|' $$< >$$@
+endef
+$(foreach h,$(PUBLIC_H),$(eval $(call public_header,$(h))))
+
+$(INC_DIR)/gonio.h: Makefile
+	@mkdir -p $(dir $@)
+	$(Q){ echo '/* gonio.h -- every public header of the gonio library. */'; \
+	  echo '#ifndef GONIO_H'; echo '#define GONIO_H'; echo; \
+	  for h in $(notdir $(PUBLIC_H)); do echo "#include \"$$h\""; done; \
+	  echo; echo '#endif'; } >$@
+
+# gonio.pc for the PREFIX of this run (rewritten only when that changed).
+$(PC): gonio.pc.in FORCE
+	@mkdir -p $(dir $@)
+	@sed -e 's|@PREFIX@|$(PREFIX)|g' \
+		-e 's|@LIBDIR@|$(patsubst $(PREFIX)/%,$${prefix}/%,$(LIBDIR))|g' \
+		-e 's|@INCLUDEDIR@|$(patsubst $(PREFIX)/%,$${prefix}/%,$(INCLUDEDIR))|g' \
+		-e 's|@VERSION@|$(VERSION)|g' \
+		-e 's|@PKGS@|$(PKGS)|g' gonio.pc.in >$@.new; $(replace_changed)
 
 $(BUILD)/bin/%: $(BUILD)/obj/src/tools/%.o $(TOOL_COMMON_OBJ) $(LIB) $(BUILD)/flags
 	@mkdir -p $(dir $@)
@@ -111,7 +184,7 @@ $(BUILD)/bench/%: $(BUILD)/obj/tests/bench/%.o $(LIB) $(BUILD)/flags
 # ---- tests ---------------------------------------------------------------
 
 check: deps-check
-	$(MAKE) unit-tests tool-tests man-lint man-examples regress
+	$(MAKE) unit-tests tool-tests man-lint install-check regress
 	$(MAKE) BUILD=$(BUILD)/san EXTRA_CFLAGS='$(SANITIZE)' \
 		EXTRA_LDFLAGS='$(SANITIZE)' CFLAGS='-O1 -g' unit-tests tool-tests
 	@echo "check: all test groups passed"
@@ -125,8 +198,27 @@ tool-tests: $(BINS)
 man-lint:
 	mandoc -T lint -W warning $(MANS)
 
-man-examples: $(BINS)
-	@scripts/man-examples $(BUILD)/bin $(MANS)
+# Section-3 examples link the build tree's static library.
+man-examples: all
+	@GONIO_CFLAGS='-I$(BUILD)/include' \
+	GONIO_LIBS='$(LIB) $(DEP_LIBS) -lm -pthread' \
+		scripts/man-examples $(BUILD)/bin $(MANS)
+
+# Install into a staging root under build/, check what a user of the
+# installed tree gets (scripts/install-check), then uninstall, which must
+# leave no file behind.
+STAGE = $(abspath $(BUILD))/stage
+install-check: all
+	@rm -rf $(STAGE)
+	@$(MAKE) -s install DESTDIR=$(STAGE) >/dev/null
+	@BINDIR='$(BINDIR)' LIBDIR='$(LIBDIR)' INCLUDEDIR='$(INCLUDEDIR)' \
+	PKGCONFIGDIR='$(PKGCONFIGDIR)' MANDIR='$(MANDIR)' \
+	SHAREDIR='$(SHAREDIR)' SONAME='$(SONAME)' SHLIB='$(notdir $(SHLIB))' \
+	CC='$(CC)' scripts/install-check $(STAGE) $(BUILD)/bin
+	@$(MAKE) -s uninstall DESTDIR=$(STAGE) >/dev/null
+	@left=$$(find $(STAGE) ! -type d); [ -z "$$left" ] || \
+		{ echo "install-check: left after uninstall: $$left"; exit 1; }
+	@rm -rf $(STAGE)
 
 # Regression pictures of the scenes, compared with tests/regress/ within
 # the tolerance that script states; `make bless` replaces the references.
@@ -153,21 +245,40 @@ figures: $(BINS)
 	@scripts/deps figures
 	@scripts/figures $(BUILD)/bin $(OUT)/figures
 
-install: $(BINS)
+# install(1) replaces files rather than writing into them, so programs
+# running the old library or tools keep their copy.  ldconfig refreshes
+# the loader's cache only for a real install as root (not into DESTDIR).
+install: all
 	mkdir -p $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1 \
-		$(DESTDIR)$(SHAREDIR)/cal
-	cp -f $(BINS) $(DESTDIR)$(BINDIR)/
-	cp -f $(MANS) $(DESTDIR)$(MANDIR)/man1/
-	if [ -n "$$(ls cal)" ]; then cp -f cal/* $(DESTDIR)$(SHAREDIR)/cal/; fi
+		$(DESTDIR)$(MANDIR)/man3 $(DESTDIR)$(SHAREDIR)/cal \
+		$(DESTDIR)$(LIBDIR) $(DESTDIR)$(PKGCONFIGDIR) \
+		$(DESTDIR)$(INCLUDEDIR)/gonio
+	install -m 755 $(BINS) $(DESTDIR)$(BINDIR)/
+	install -m 644 $(MAN1) $(DESTDIR)$(MANDIR)/man1/
+	install -m 644 $(MAN3) $(DESTDIR)$(MANDIR)/man3/
+	install -m 644 cal/*.cal $(DESTDIR)$(SHAREDIR)/cal/
+	install -m 644 $(LIB) $(DESTDIR)$(LIBDIR)/
+	install -m 755 $(SHLIB) $(DESTDIR)$(LIBDIR)/
+	ln -sf $(notdir $(SHLIB)) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libgonio.so
+	install -m 644 $(INC) $(DESTDIR)$(INCLUDEDIR)/gonio/
+	install -m 644 $(PC) $(DESTDIR)$(PKGCONFIGDIR)/
+	@if [ -z "$(DESTDIR)" ] && [ "$$(id -u)" -eq 0 ] && \
+	    command -v ldconfig >/dev/null 2>&1; then \
+		echo ldconfig; ldconfig; fi
 
 uninstall:
 	rm -f $(TOOLS:%=$(DESTDIR)$(BINDIR)/%)
-	rm -f $(MANS:man/%=$(DESTDIR)$(MANDIR)/man1/%)
-	rm -rf $(DESTDIR)$(SHAREDIR)
+	rm -f $(MAN1:man/%=$(DESTDIR)$(MANDIR)/man1/%)
+	rm -f $(MAN3:man/%=$(DESTDIR)$(MANDIR)/man3/%)
+	rm -f $(addprefix $(DESTDIR)$(LIBDIR)/,libgonio.a libgonio.so \
+		$(SONAME) $(notdir $(SHLIB)))
+	rm -f $(DESTDIR)$(PKGCONFIGDIR)/gonio.pc
+	rm -rf $(DESTDIR)$(INCLUDEDIR)/gonio $(DESTDIR)$(SHAREDIR)
 
 clean:
 	rm -rf $(BUILD) $(OUT)
 
--include $(LIB_OBJ:.o=.d) $(TOOL_COMMON_OBJ:.o=.d) $(TEST_COMMON_OBJ:.o=.d) \
+-include $(LIB_OBJ:.o=.d) $(PIC_OBJ:.o=.d) $(TOOL_COMMON_OBJ:.o=.d) $(TEST_COMMON_OBJ:.o=.d) \
 	$(TOOL_SRC:%.c=$(BUILD)/obj/%.d) $(TEST_SRC:%.c=$(BUILD)/obj/%.d) \
 	$(BENCH_SRC:%.c=$(BUILD)/obj/%.d)

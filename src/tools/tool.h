@@ -88,6 +88,10 @@ int tool_gen_eval(tool_gen *g, const double *params, double *out,
 	err_rec *e);
 void tool_gen_free(tool_gen *g);
 
+/* The folders searched for .cal files, ':'-separated: RAYPATH (the current
+ * folder when unset or empty), then the suite's installed cal folder. */
+const char *tool_raypath(void);
+
 /* Print a scene header comment: "# name args..." (argv[1] on), words
  * with blanks or shell characters quoted. */
 void tool_print_command(FILE *fp, const char *name, int argc, char **argv);

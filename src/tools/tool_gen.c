@@ -15,15 +15,13 @@ int
 tool_gen_init(tool_gen *g, const char *const *params, int nparam,
 	err_rec *e)
 {
-	const char *raypath = getenv("RAYPATH");
 	int i, rc;
 
 	memset(g, 0, sizeof *g);
 	g->prog = cal_prog_new(NULL, e);
 	if (g->prog == NULL)
 		return e->code ? e->code : ERR_NOMEM;
-	rc = cal_prog_set_path(g->prog, raypath != NULL && raypath[0] ?
-		raypath : ".", e);
+	rc = cal_prog_set_path(g->prog, tool_raypath(), e);
 	if (rc != ERR_OK)
 		return rc;
 	for (i = 0; i < nparam && i < 2; i++) {

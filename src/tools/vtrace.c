@@ -383,7 +383,6 @@ int
 main(int argc, char **argv)
 {
 	settings s;
-	const char *raypath = getenv("RAYPATH");
 	int rc;
 
 	memset(&s, 0, sizeof s);
@@ -397,7 +396,7 @@ main(int argc, char **argv)
 		return tool_close_stdout(prog);
 	if (rc != 0)
 		return rc;
-	s.ro.raypath = raypath != NULL && raypath[0] ? raypath : ".";
+	s.ro.raypath = tool_raypath();
 	rc = s.rays ? ray_mode(&s) : render_picture(&s, argc, argv);
 	free(s.files);
 	return rc;
