@@ -66,6 +66,10 @@ main(int argc, char **argv)
 		err_print(stderr, "g60", &e);
 		return err_exit_status(rc);
 	}
+	if (r.status != METER_CONVERGED) {
+		fprintf(stderr, "g60: %s\n", r.note);
+		return 1;
+	}
 	printf("%s\t%.6f\t%.3g\t%ld\n", g60->column, r.value, r.err, r.evals);
-	return r.status == CUB_CONVERGED ? 0 : 1;
+	return 0;
 }
