@@ -16,6 +16,8 @@
 # with RAYPATH holding cal/ (the paints call flop.cal).
 
 SCENES="fig07-gloss fig08-haze fig13-vases fig15-vases-coat fig16-shells"
+# Small scenes of single features, for scripts/regress only.
+REGRESS_SCENES="aniso"
 
 TILES_GLOSS="80 60 40 20"           # 20 degree gloss, Figure 7
 TILES_HAZE="10 60 110 160"          # 2 degree haze at gloss 100, Figure 8
@@ -30,6 +32,7 @@ scene_view() {
 	fig13-*|fig15-*) echo "$top/scenes/vases.vf" ;;
 	fig16-*) echo "$top/scenes/shells.vf" ;;
 	tile) echo "$top/scenes/tile.vf" ;;
+	aniso) echo "$top/scenes/aniso.vf" ;;
 	esac
 }
 
@@ -55,6 +58,9 @@ scene_files() {
 			"$o/geom/shells.rad" ;;
 	tile)
 		echo "$o/fig7-gloss60.rad $top/scenes/tile.rad" ;;
+	aniso)
+		echo "$o/aniso-plastic2.rad $o/aniso-metal2.rad" \
+			"$top/scenes/aniso.rad" ;;
 	esac
 }
 
@@ -101,4 +107,12 @@ scenes_geometry() {
 	  RAYPATH="$top/cal" "$b/psurf" "$SHELL_PAINT-g10" shell_g10 \
 		'shx(s,t)' 'shy(s,t)' 'shz(s,t)' 96 48 -f shell.cal -t 2.5 0 0 -s
 	} > "$f.tmp" && mv "$f.tmp" "$f"
+}
+
+# scenes_aniso BINDIR OUT: glossfit's plastic2 and metal2 for aniso.rad.
+scenes_aniso() {
+	"$1/glossfit" -m ward-gmd -r .05 -ry .2 -n aniso-plastic2 \
+		-o "$2/aniso-plastic2.rad" > /dev/null &&
+	"$1/glossfit" -m ward-gmd -r .05 -ry .2 -metal -d .8 .6 .3 \
+		-n aniso-metal2 -o "$2/aniso-metal2.rad" > /dev/null
 }

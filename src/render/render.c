@@ -268,6 +268,15 @@ build_mats(render_ctx *c, err_rec *e)
 		case SCENE_BRTDFUNC:
 			m->kind = RT_BRTDFUNC;
 			break;
+		case SCENE_PLASTIC2:
+		case SCENE_METAL2:
+			m->kind = sp->kind == SCENE_PLASTIC2 ? RT_PLASTIC2 :
+				RT_METAL2;
+			memcpy(m->col, a, sizeof m->col);
+			m->spec = a[3];
+			m->au = a[4];
+			m->av = a[5];
+			break;
 		case SCENE_TEXFUNC:
 			m->kind = RT_TEXFUNC;
 			break;
@@ -423,6 +432,11 @@ analyse(render_ctx *c)
 			if (m->alpha2 <= RT_FTINY && m->spec > RT_FTINY)
 				spec = 1;
 			if (m->alpha2 > RT_FTINY && m->spec - RT_FTINY > c->o.st)
+				glossy = 1;
+			break;
+		case RT_PLASTIC2:
+		case RT_METAL2:
+			if (m->spec > RT_FTINY && m->spec - RT_FTINY > c->o.st)
 				glossy = 1;
 			break;
 		case RT_BRTDFUNC: {

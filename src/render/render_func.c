@@ -35,6 +35,10 @@ static const char *const pert_names[3] = {
 	"vtrace.xpert", "vtrace.ypert", "vtrace.zpert"
 };
 
+static const char *const orient_names[3] = {
+	"vtrace.ux", "vtrace.uy", "vtrace.uz"
+};
+
 struct rt_func {
 	cal_prog *prog;
 	int fn[3];              /* function per channel, -1 for "0" */
@@ -43,6 +47,8 @@ struct rt_func {
 				   perturbation (the first three), -1 for "0" */
 	int var[V_COUNT];
 	int owner;              /* the material that made the program */
+	int has_xf;             /* plastic2, metal2: transform arguments */
+	rt_xf xf;
 };
 
 /* Per-thread: two states per material (NULL for other materials), one
@@ -54,10 +60,24 @@ typedef struct func_thread {
 } func_thread;
 
 static int
+is_aniso(const rt_mat *m)
+{
+	return m->kind == RT_PLASTIC2 || m->kind == RT_METAL2;
+}
+
+static int
 is_func(const rt_mat *m)
 {
 	return m->kind == RT_PLASFUNC || m->kind == RT_METFUNC ||
-		m->kind == RT_BRTDFUNC || m->kind == RT_TEXFUNC;
+		m->kind == RT_BRTDFUNC || m->kind == RT_TEXFUNC || is_aniso(m);
+}
+
+/* Textures and orientations are evaluated at once, never interleaved
+ * with another, so the materials sharing a program share its states. */
+static int
+shares_state(const rt_mat *m)
+{
+	return m->kind == RT_TEXFUNC || is_aniso(m);
 }
 
 static void
@@ -108,13 +128,16 @@ prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 {
 	const scene_prim *d = m->def;
 	int brtd = m->kind == RT_BRTDFUNC, tex = m->kind == RT_TEXFUNC;
-	int nfixed = brtd ? 10 : tex ? 4 : 2, nexpr = brtd ? 6 : tex ? 3 : 0;
-	const char *const *expr_names = tex ? pert_names : coef_names;
+	int aniso = is_aniso(m);
+	int nfixed = brtd ? 10 : tex || aniso ? 4 : 2;
+	int nexpr = brtd ? 6 : tex || aniso ? 3 : 0;
+	const char *const *expr_names = tex ? pert_names : aniso ?
+		orient_names : coef_names;
 	const char *file = d->str[nfixed - 1];
 	struct rt_func *f;
 	int i, rc;
 
-	if (d->nstr > nfixed)
+	if (d->nstr > nfixed && !aniso)
 		return err_set_at(e, ERR_INPUT, d->loc.file, d->loc.line,
 			"%s '%s': transform arguments ('%s' ...) are not supported",
 			scene_kind_name(d->kind), d->name, d->str[nfixed]);
@@ -123,6 +146,12 @@ prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 		return err_set(e, ERR_NOMEM, "out of memory");
 	m->func = f;
 	f->owner = (int)(m - c->mats);
+	if (d->nstr > nfixed) {
+		f->has_xf = 1;
+		if ((rc = rt_xf_parse(&f->xf, d->nstr - nfixed, d->str + nfixed,
+			e)) != ERR_OK)
+			return mat_error(m, e, rc);
+	}
 	f->prog = cal_prog_new(NULL, e);
 	if (f->prog == NULL)
 		return mat_error(m, e, e ? e->code : ERR_NOMEM);
@@ -161,7 +190,7 @@ prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 
 		f->same[i] = i;
 		f->fn[i] = -1;
-		if (tex || strcmp(name, "0") == 0)
+		if (tex || aniso || strcmp(name, "0") == 0)
 			continue;
 		for (j = 0; j < i; j++)
 			if (strcmp(name, brtd ? d->str[6 + j] : d->str[0]) == 0)
@@ -250,8 +279,7 @@ rt_func_thread_new(const render_ctx *c)
 	for (i = 0; i < c->nmats; i++) {
 		const rt_mat *m = &c->mats[i];
 
-		if (m->func == NULL ||
-		    (m->kind == RT_TEXFUNC && m->func->owner != i))
+		if (m->func == NULL || (shares_state(m) && m->func->owner != i))
 			continue;
 		ft->st[2 * i] = cal_state_new(m->func->prog, NULL);
 		ft->st[2 * i + 1] = cal_state_new(m->func->prog, NULL);
@@ -277,7 +305,7 @@ static cal_state *
 state_of(rt_thread *t, const rt_mat *m, int shadow)
 {
 	func_thread *ft = t->func_state;
-	int k = m->kind == RT_TEXFUNC && m->func != NULL ? m->func->owner :
+	int k = shares_state(m) && m->func != NULL ? m->func->owner :
 		(int)(m - t->c->mats);
 	int i = 2 * k + (shadow != 0);
 
@@ -292,15 +320,27 @@ rt_func_set_ray(rt_thread *t, const rt_mat *m, int shadow,
 {
 	cal_state *st = state_of(t, m, shadow);
 	const struct rt_func *f = m->func;
-	const double v[V_COUNT] = {
-		r->d.x, r->d.y, r->d.z, r->n.x, r->n.y, r->n.z, r->p.x, r->p.y,
-		r->p.z, r->rdot, r->np.x, r->np.y, r->np.z,
-		num_clamp(r->rdotp, -1, 1), r->col[0], r->col[1], r->col[2], r->t, 1
-	};
+	vec3 d = r->d, n = r->n, p = r->p, np = r->np;
+	double dist = r->t, scale = 1;
 	int i;
 
 	if (st == NULL || f == NULL)
 		return -1;
+	if (f->has_xf) {
+		/* the function sees the ray in its own coordinates */
+		d = rt_xf_inv_dir(&f->xf, d);
+		n = rt_xf_inv_dir(&f->xf, n);
+		np = rt_xf_inv_dir(&f->xf, np);
+		p = rt_xf_inv_point(&f->xf, p);
+		scale = 1 / f->xf.sca;
+		dist *= scale;
+	}
+	const double v[V_COUNT] = {
+		d.x, d.y, d.z, n.x, n.y, n.z, p.x, p.y, p.z, r->rdot, np.x, np.y,
+		np.z, num_clamp(r->rdotp, -1, 1), r->col[0], r->col[1], r->col[2],
+		dist, scale
+	};
+
 	cal_state_new_ray(st);
 	for (i = 0; i < V_COUNT; i++)
 		cal_state_set(st, f->var[i], v[i]);
@@ -374,6 +414,30 @@ rt_func_tex(rt_thread *t, const rt_mat *m, const rt_func_ray *r, vec3 *pert)
 			return -1;
 	}
 	*pert = v3(v[0], v[1], v[2]);
+	return 0;
+}
+
+int
+rt_func_orient(rt_thread *t, const rt_mat *m, const rt_func_ray *r, vec3 *u)
+{
+	const struct rt_func *fn = m->func;
+	double v[3] = { 0, 0, 0 };
+	cal_state *st;
+	int i;
+
+	*u = v3(0, 0, 0);
+	if (rt_func_set_ray(t, m, 0, r) != 0 || (st = state_of(t, m, 0)) == NULL)
+		return -1;
+	for (i = 0; i < 3; i++) {
+		err_rec e;
+
+		if (fn->coef[i] >= 0 &&
+		    cal_eval_var(st, fn->coef[i], &v[i], &e) != ERR_OK)
+			return -1;
+	}
+	*u = v3(v[0], v[1], v[2]);
+	if (fn->has_xf)
+		*u = rt_xf_dir(&fn->xf, *u);
 	return 0;
 }
 

@@ -41,6 +41,12 @@ int rt_func_coef(rt_thread *t, const rt_mat *m, int shadow, int which,
 int rt_func_tex(rt_thread *t, const rt_mat *m, const rt_func_ray *r,
 	vec3 *pert);
 
+/* The orientation vector of plastic2 or metal2 m for the ray r, in world
+ * coordinates (through the transform arguments); nonzero, with *u zero,
+ * on a compute error. */
+int rt_func_orient(rt_thread *t, const rt_mat *m, const rt_func_ray *r,
+	vec3 *u);
+
 /* Does material m let shadow rays through (BRTDfunc transmission)? */
 int rt_func_transmits(const rt_mat *m);
 

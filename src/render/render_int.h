@@ -114,7 +114,7 @@ void rt_frame(vec3 n, vec3 *u, vec3 *v);
 
 enum rt_mat_kind {
 	RT_PLASTIC, RT_METAL, RT_MIRROR, RT_LIGHT, RT_GLOW, RT_PLASFUNC,
-	RT_METFUNC, RT_BRTDFUNC, RT_TEXFUNC
+	RT_METFUNC, RT_BRTDFUNC, RT_TEXFUNC, RT_PLASTIC2, RT_METAL2
 };
 
 struct rt_func;
@@ -124,10 +124,12 @@ typedef struct rt_mat {
 	const scene_prim *def;
 	double col[3];
 	double spec, alpha2;
+	double au, av;          /* plastic2, metal2: roughness along u, v */
 	double emit[3];         /* light, glow */
 	double maxrad;          /* glow */
 	int used;               /* some surface uses it */
-	struct rt_func *func;   /* plasfunc, metfunc, BRTDfunc, texfunc */
+	struct rt_func *func;   /* plasfunc, metfunc, BRTDfunc, texfunc;
+				   plastic2, metal2: the orientation */
 } rt_mat;
 
 enum rt_src_kind { RT_SRC_SPHERE, RT_SRC_POLYGON, RT_SRC_RING, RT_SRC_CYLINDER,
@@ -196,6 +198,21 @@ int rt_func_prepare(render_ctx *c, err_rec *e);
 void rt_func_free(render_ctx *c);
 void *rt_func_thread_new(const render_ctx *c);
 void rt_func_thread_free(void *state);
+
+/* Transform arguments of a function file (render_xf.c): p -> A p + b,
+ * A = sca times an orthogonal matrix. */
+typedef struct rt_xf {
+	double a[3][3];
+	double b[3];
+	double sca;
+} rt_xf;
+
+/* Parse Radiance's transform arguments; ERR_INPUT with a message. */
+int rt_xf_parse(rt_xf *x, int argc, char **argv, err_rec *e);
+/* Directions through the rotation part, and back; points back. */
+vec3 rt_xf_dir(const rt_xf *x, vec3 d);
+vec3 rt_xf_inv_dir(const rt_xf *x, vec3 d);
+vec3 rt_xf_inv_point(const rt_xf *x, vec3 p);
 
 static inline double
 rt_bright(const double c[3])

@@ -16,7 +16,9 @@
  *
  *	materials  plastic metal (5 reals), mirror (3), light (3), glow (4),
  *	           plasfunc metfunc (2+ strings, 4+ reals),
- *	           BRTDfunc (10+ strings, 9+ reals)
+ *	           BRTDfunc (10+ strings, 9+ reals),
+ *	           plastic2 metal2 (4+ strings: ux uy uz funcfile [transform],
+ *	           6 reals, both roughnesses above 1e-6)
  *	textures   texfunc (4+ strings, any reals): a normal perturbation
  *	surfaces   sphere bubble (4), polygon (3n, n >= 3), cone cup (8),
  *	           cylinder tube (7), ring (8), source (4)
@@ -47,7 +49,8 @@
 typedef enum scene_kind {
 	/* materials */
 	SCENE_PLASTIC, SCENE_METAL, SCENE_MIRROR, SCENE_LIGHT, SCENE_GLOW,
-	SCENE_PLASFUNC, SCENE_METFUNC, SCENE_BRTDFUNC,
+	SCENE_PLASFUNC, SCENE_METFUNC, SCENE_BRTDFUNC, SCENE_PLASTIC2,
+	SCENE_METAL2,
 	/* textures (in the modifiers' list) */
 	SCENE_TEXFUNC,
 	/* surfaces */

@@ -18,6 +18,8 @@ static const scene_kind_info kinds[] = {
 	{ "plasfunc", SCENE_PLASFUNC, 2, -1, 4, -1 },
 	{ "metfunc",  SCENE_METFUNC,  2, -1, 4, -1 },
 	{ "BRTDfunc", SCENE_BRTDFUNC, 10, -1, 9, -1 },
+	{ "plastic2", SCENE_PLASTIC2, 4, -1, 6, 6 },
+	{ "metal2",   SCENE_METAL2,   4, -1, 6, 6 },
 	{ "texfunc",  SCENE_TEXFUNC,  4, -1, 0, -1 },
 	{ "sphere",   SCENE_SPHERE,   0, 0, 4, 4 },
 	{ "bubble",   SCENE_BUBBLE,   0, 0, 4, 4 },
@@ -32,13 +34,12 @@ static const scene_kind_info kinds[] = {
 
 /* Radiance types this reader knows of but does not render. */
 static const char *const unsupported[] = {
-	"trans", "glass", "dielectric", "interface", "plastic2", "metal2",
-	"trans2", "spotlight", "illum", "mist", "antimatter", "prism1",
-	"prism2", "plasdata", "metdata", "transfunc", "transdata", "BSDF",
-	"aBSDF", "ashik2", "WGMDfunc", "texdata", "colorfunc",
-	"brightfunc", "colordata", "brightdata", "colorpict", "colortext",
-	"brighttext", "mixfunc", "mixdata", "mixpict", "mixtext", "instance",
-	"mesh", "alias",
+	"trans", "glass", "dielectric", "interface", "trans2", "spotlight",
+	"illum", "mist", "antimatter", "prism1", "prism2", "plasdata",
+	"metdata", "transfunc", "transdata", "BSDF", "aBSDF", "ashik2",
+	"WGMDfunc", "texdata", "colorfunc", "brightfunc", "colordata",
+	"brightdata", "colorpict", "colortext", "brighttext", "mixfunc",
+	"mixdata", "mixpict", "mixtext", "instance", "mesh", "alias",
 };
 
 const char *
@@ -177,6 +178,13 @@ scene_check_prim(scene_reader *r, const scene_prim *p, long line)
 		if (!(a[3] > 0 && a[3] <= 360))
 			return err_set_at(r->e, ERR_INPUT, r->file, line,
 				"source '%s': angle must be in (0, 360] degrees", n);
+		break;
+	case SCENE_PLASTIC2:
+	case SCENE_METAL2:
+		/* Radiance refuses these as "roughness too small" */
+		if (!(a[4] > 1e-6 && a[5] > 1e-6))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"%s '%s': both roughnesses must exceed 1e-6", t, n);
 		break;
 	case SCENE_MIRROR:
 		break;

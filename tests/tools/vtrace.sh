@@ -133,6 +133,20 @@ check_bad_ray "oy: 'inf' is not a finite number" "0 inf 1 0 0 -1"
 printf '0 0 1 0 0 -1\n' | vtrace -i > /dev/null 2> err
 [ $? -eq 1 ] && grep -q 'name the scene files' err || fail "-i without a scene"
 
+# glossfit's anisotropic materials render: plastic2, and metal2 with -metal
+glossfit -m ward-gmd -r .05 -ry .2 -o an.rad > /dev/null || fail "glossfit -ry"
+glossfit -m ward-gmd -r .05 -ry .2 -metal -n an2 -o an2.rad > /dev/null ||
+	fail "glossfit -ry -metal"
+grep -q '^void plastic2 material' an.rad || fail "glossfit wrote no plastic2"
+grep -q '^void metal2 an2' an2.rad || fail "glossfit wrote no metal2"
+printf 'material sphere b 0 0 4 0 0 0 1\nan2 sphere c 0 0 4 2 0 0 1\n%s\n' \
+	"void light l 0 0 3 9 9 9" > an-geo.rad
+printf 'l sphere lamp 0 0 4 1 -4 3 .2\n' >> an-geo.rad
+vtrace -vp 1 -5 1 -vd 0 1 -.2 -x 16 -y 16 -o an.hdr an.rad an2.rad an-geo.rad ||
+	fail "glossfit's plastic2 and metal2 do not render"
+check_bad "both roughnesses must exceed 1e-6" \
+	"void plastic2 m 4 1 0 0 . 0 6 .5 .5 .5 .05 .05 0"
+
 # usage errors and missing files
 vtrace -x 0 -o u.hdr s.rad 2> err; [ $? -eq 1 ] || fail "-x 0 accepted"
 vtrace -bogus s.rad 2> err; [ $? -eq 1 ] || fail "unknown option accepted"

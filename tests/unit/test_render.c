@@ -289,6 +289,147 @@ test_smooth_fresnel(void **state)
 	}
 }
 
+/* Radiance's aniso.c lobe, written out from its documentation: h = l + v,
+ * exp(-[(h.u)^2/au2 + (h.v)^2/av2] / (h.n)^2) h.h / (pi (h.n)^4
+ * sqrt(au2 av2)), u the orientation projected onto the surface. */
+static double
+aniso_formula(vec3 l, vec3 v, vec3 n, vec3 u, double au2, double av2)
+{
+	vec3 h = v3_add(l, v), w = v3_cross(n, u);
+	double hn = v3_dot(h, n), hu, hw;
+
+	v3_normalize(&w);
+	u = v3_cross(w, n);
+	hu = v3_dot(h, u);
+	hw = v3_dot(h, w);
+	return exp(-(hu * hu / au2 + hw * hw / av2) / (hn * hn)) * v3_dot(h, h) /
+		(NUM_PI * hn * hn * hn * hn * sqrt(au2 * av2));
+}
+
+/*
+ * plastic2 and metal2 under a 1 degree sun: the pixel is
+ * L omega cos_l [C (1 - s)/pi + S f] with f the anisotropic lobe, both
+ * roughnesses widened by omega/(4 pi) on the floor (not on the ball), S = s
+ * or C s, and no Fresnel estimate.  The orientation comes from constants,
+ * from expressions of the ray (Py in the function's own coordinates after
+ * "-t 0 5 0"), through a rotation ("-rz 90" turns y into -x, the same
+ * axis as "1 0 0"); one along the normal cannot orient the lobe, which
+ * becomes isotropic with the mean square roughness.
+ */
+static void
+test_aniso(void **state)
+{
+	static const struct {
+		const char *type, *orient;
+		int ball, punt;
+		double ux, uy;          /* expected u at the floor point */
+	} cases[] = {
+		{ "plastic2", "4 1 0 0 .", 0, 0, 1, 0 },
+		{ "metal2", "6 0 1 0 . -rz 90", 0, 0, 1, 0 },
+		{ "plastic2", "4 0 1 0 .", 0, 0, 0, 1 },
+		{ "plastic2", "8 Py 1 0 . -t 0 5 0", 0, 0, 0.4 - 5, 1 },
+		{ "metal2", "4 1 0 0 .", 1, 0, 1, 0 },
+		{ "plastic2", "4 0 0 1 .", 0, 1, 1, 0 },
+	};
+	double C[3] = { 0.7, 0.5, 0.3 }, L = 5000, s = 0.08, au = 0.05, av = 0.2;
+	double omega = 2 * NUM_PI * (1 - cos(0.5 * NUM_DEGREE));
+	vec3 l = v3(0, -0.6, 0.8);
+	double first = 0;
+	size_t i;
+
+	(void)state;
+	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		double au2 = au * au, av2 = av * av, rgb[3], f;
+		vec3 p, n, dir, v, u = v3(cases[i].ux, cases[i].uy, 0);
+		char text[1024];
+		fixture f_;
+		int k, metal = strcmp(cases[i].type, "metal2") == 0;
+
+		if (cases[i].ball) {
+			n = v3(0.1, -0.2, 1);
+			v3_normalize(&n);
+			p = v3_add(v3(5, 5, 1), n);
+		} else {
+			p = v3(0.3, 0.4, 0);
+			n = v3(0, 0, 1);
+			au2 += omega / (4 * NUM_PI);
+			av2 += omega / (4 * NUM_PI);
+		}
+		if (cases[i].punt)
+			au2 = av2 = 0.5 * (au2 + av2);
+		dir = v3(0.08, -0.6, -0.75);
+		v3_normalize(&dir);
+		v = v3_scale(dir, -1);
+		f = aniso_formula(l, v, n, u, au2, av2);
+		snprintf(text, sizeof text,
+			"void %s mat %s 0 6 %g %g %g %g %g %g\n"
+			"mat polygon floor 0 0 12 -10 -10 0 10 -10 0 10 10 0 -10 10 0\n"
+			"mat sphere ball 0 0 4 5 5 1 1\n"
+			"void light sun 0 0 3 %g %g %g\n"
+			"sun source s 0 0 4 0 -0.6 0.8 1\n", cases[i].type,
+			cases[i].orient, C[0], C[1], C[2], s, au, av, L, L, L);
+		setup(&f_, text, NULL);
+		trace_mean(&f_, v3_sub(p, v3_scale(dir, 4)), dir, 1, rgb);
+		for (k = 0; k < 3; k++) {
+			double S = metal ? C[k] * s : s;
+			double want = L * omega * v3_dot(l, n) *
+				(C[k] * (1 - s) / NUM_PI + S * f);
+
+			assert_close(rgb[k], want, 0, 1e-9);
+		}
+		/* the orientation matters here: u along y reads otherwise */
+		if (i == 0)
+			first = rgb[0];
+		if (i == 2)
+			assert_true(fabs(rgb[0] - first) > 0.05 * first);
+		teardown(&f_);
+	}
+}
+
+/* Bad orientations and transforms are refused with the material's
+ * location; roughness 0 is refused when read. */
+static void
+test_aniso_errors(void **state)
+{
+	static const struct {
+		const char *text, *msg;
+	} cases[] = {
+		{ "void plastic2 m 5 1 0 0 . -q 0 6 .5 .5 .5 .05 .05 .2\n",
+		  "unknown argument '-q'" },
+		{ "void plastic2 m 5 1 0 0 . -rx 0 6 .5 .5 .5 .05 .05 .2\n",
+		  "-rx needs a number" },
+		{ "void plastic2 m 6 1 0 0 . -s 0 0 6 .5 .5 .5 .05 .05 .2\n",
+		  "-s 0" },
+		{ "void plastic2 m 4 1 0 0 nofile.cal 0 6 .5 .5 .5 .05 .05 .2\n",
+		  "nofile.cal" },
+		{ "void plastic2 m 4 1 0 zz . 0 6 .5 .5 .5 .05 .05 .2\n",
+		  "zz" },
+	};
+	size_t i;
+
+	(void)state;
+	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		char text[512];
+		render_opts o;
+		render_ctx *c = NULL;
+		scene s;
+		err_rec e;
+
+		render_opts_default(&o);
+		snprintf(text, sizeof text, "%s"
+			"m sphere b 0 0 4 0 0 0 1\n", cases[i].text);
+		scene_init(&s);
+		assert_int_equal(scene_read_text(&s, text, strlen(text), "a.rad",
+			NULL, &e), ERR_OK);
+		assert_int_not_equal(render_new(&c, &s, &o, &e), ERR_OK);
+		if (strstr(e.msg, cases[i].msg) == NULL)
+			fail_msg("'%s' lacks '%s'", e.msg, cases[i].msg);
+		assert_int_equal(strncmp(e.file, "a.rad", 5), 0);
+		assert_null(c);
+		scene_free(&s);
+	}
+}
+
 /* A mirror shows the light behind the eye in its own colour, and its
  * back is black. */
 static void
@@ -1184,6 +1325,8 @@ main(void)
 		cmocka_unit_test(test_sphere_light),
 		cmocka_unit_test(test_plastic_highlight),
 		cmocka_unit_test(test_smooth_fresnel),
+		cmocka_unit_test(test_aniso),
+		cmocka_unit_test(test_aniso_errors),
 		cmocka_unit_test(test_mirror),
 		cmocka_unit_test(test_sky_and_ambient),
 		cmocka_unit_test(test_view),
