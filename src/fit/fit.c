@@ -281,7 +281,7 @@ take_reading(fitter *f, int L, const brdf_inst *b, int stage,
 	if (r->status != CUB_CONVERGED || !isfinite(r->value))
 		return err_set(e, ERR_LIMIT, "%s: a reading did not converge "
 			"within %ld model evaluations", t->ins->id,
-			f->o->meter.max_evals);
+			meter_budget(&f->stage_opts[stage]));
 	return ERR_OK;
 }
 

@@ -76,7 +76,8 @@ int meter_geom_check(const meter_geom *g, double offset, err_rec *e);
 typedef struct meter_opts {
 	double rel_tol;         /* relative tolerance of each reading */
 	double abs_tol;         /* absolute tolerance of each reading, GU */
-	long max_evals;         /* budget per reading */
+	long max_evals;         /* budget per reading; 0: meter_budget's
+				   default, scaled to rel_tol */
 	int fresnel_scale;      /* scale lobes without Fresnel by F(std, t) */
 	int weighting;          /* enum brdf_weighting */
 	int sides;              /* haze/DOI: also report each side */
@@ -85,8 +86,17 @@ typedef struct meter_opts {
 				   and Westlund & Meyer's Figure 8 values) */
 } meter_opts;
 
-/* Defaults: rel_tol 1e-5, abs_tol 1e-3 GU, 5e7 evaluations. */
+/* Defaults: rel_tol 1e-5, abs_tol 1e-3 GU, the default budget. */
 void meter_opts_init(meter_opts *o);
+
+/* Evaluations per reading of the default budget at rel_tol 1e-5: twice
+ * the costliest converging reading measured there (GGX, alpha 1e-5,
+ * E430), 0.2 to 1 s; it grows as rel_tol^(-1/3) below that. */
+#define METER_BUDGET_DEFAULT 2000000L
+
+/* The budget a reading with options o gets: o->max_evals, or when that
+ * is 0 the default for o->rel_tol. */
+long meter_budget(const meter_opts *o);
 
 /* What became of a reading. */
 enum meter_status {

@@ -16,6 +16,7 @@ meter_flux_regions(const meter_geom *geom, double g, const brdf_inst *b,
 	const meter_opts *o, meter_work *w, meter_region **out, size_t *n,
 	int *outer_is_source, double *flux, err_rec *e)
 {
+	meter_opts eff = *o;
 	double fs, es, err;
 	long ev;
 	int rc, st;
@@ -29,7 +30,8 @@ meter_flux_regions(const meter_geom *geom, double g, const brdf_inst *b,
 	if (rc != ERR_OK)
 		return rc;
 	memset(&tr, 0, sizeof tr);
-	rc = meter_flux_tol(geom, g, b, o, o->rel_tol, o->abs_tol / 100.0 * fs, w,
+	eff.max_evals = meter_budget(o);
+	rc = meter_flux_tol(geom, g, b, &eff, o->rel_tol, o->abs_tol / 100.0 * fs, w,
 		flux, &err, &ev, &st, &tr, e);
 	if (rc != ERR_OK)
 		return rc;
@@ -62,6 +64,7 @@ meter_inner_regions(const meter_geom *geom, double g, const brdf_inst *b,
 {
 	flux_ctx *c;
 	cub_result res;
+	meter_opts eff = *o;
 	double fs, es, abs_flux, jac, cos_s, p[2] = { 0.0, 0.0 };
 	long ev;
 	int rc;
@@ -81,7 +84,8 @@ meter_inner_regions(const meter_geom *geom, double g, const brdf_inst *b,
 	c = calloc(1, sizeof *c);
 	if (c == NULL)
 		return err_set(e, ERR_NOMEM, "out of memory");
-	rc = meter_flux_prepare(c, geom, g, b, o, o->rel_tol, &abs_flux, w, e);
+	eff.max_evals = meter_budget(o);
+	rc = meter_flux_prepare(c, geom, g, b, &eff, o->rel_tol, &abs_flux, w, e);
 	if (rc == ERR_OK && c->ks == 0.0)
 		rc = err_set(e, ERR_INPUT, "the material has no lobe: no inner "
 			"integral");

@@ -165,8 +165,8 @@ inner_integrand(const double *x, void *vctx, unsigned fdim, double *fval,
 void
 meter_inner_widths(const flux_ctx *c, double cos_s, double w[2])
 {
-	w[0] = c->width;
-	w[1] = c->mirror_lobe ? w[0] : w[0] * fmax(cos_s, 1e-3);
+	w[0] = c->width[0];
+	w[1] = c->mirror_lobe ? c->width[1] : c->width[1] * fmax(cos_s, 1e-3);
 }
 
 /*
@@ -371,6 +371,45 @@ projected_solid_angle(const aperture *ap, vec3 n, double rel, cub_work *w,
 	return ERR_OK;
 }
 
+/*
+ * The lobe's deviations along the apertures' x (in the plane of
+ * incidence) and y.  A lobe less than twice as wide one way as the other
+ * is mapped as round, at its larger width; an anisotropic one by the
+ * widths along its axes (params[roughness] and the next, brdf.h), turned
+ * by the sample's rotation: exactly swapped at 90 degrees, their
+ * projections otherwise.
+ */
+static void
+lobe_widths(const brdf_inst *b, double rotation, double w[2])
+{
+	const brdf_model *m = b->model;
+	double wmax = m->width(b->p), ax, ay, scale, r, cr, sr;
+
+	w[0] = w[1] = wmax;
+	if (!m->anisotropic)
+		return;
+	ax = b->p[m->roughness];
+	ay = b->p[m->roughness + 1];
+	if (fmin(ax, ay) > 0.5 * fmax(ax, ay))
+		return;
+	scale = wmax / fmax(ax, ay);
+	ax *= scale;
+	ay *= scale;
+	r = fmod(rotation, 180.0);
+	if (r == 0.0) {
+		w[0] = ax;
+		w[1] = ay;
+	} else if (fabs(r) == 90.0) {
+		w[0] = ay;
+		w[1] = ax;
+	} else {
+		cr = cos(r * NUM_DEGREE);
+		sr = sin(r * NUM_DEGREE);
+		w[0] = sqrt(ax * ax * cr * cr + ay * ay * sr * sr);
+		w[1] = sqrt(ax * ax * sr * sr + ay * ay * cr * cr);
+	}
+}
+
 /* Number of edges of aperture in whose mirror images fall inside
  * aperture out (where the outer integrand steps). */
 static int
@@ -434,7 +473,7 @@ meter_flux_prepare(flux_ctx *c, const meter_geom *g, double offset,
 		rgb_s[k] = b->metal ? b->colour[k] : 1.0;
 	ks_lum = b->model->has_lobe ? b->spec * luminance(wt, rgb_s) : 0.0;
 	c->ks = ks_lum * fresnel_scale_of(g, b, o);
-	c->width = b->model->width(b->p);
+	lobe_widths(b, g->rotation, c->width);
 	c->mirror_lobe = b->model->mirror_lobe;
 	c->rec_horizon = aperture_horizon_x(&c->rec, c->frame.n);
 	if (kd > 0.0) {
@@ -468,7 +507,8 @@ meter_flux_prepare(flux_ctx *c, const meter_geom *g, double offset,
 	 * integrand steps over the lobe's width, and the map spreads it. */
 	{
 		double cx[4], cy[3], h[2] = { c->src.hx, c->src.hy };
-		double wp = c->width, wq = c->mirror_lobe ? wp : wp * c->src.c.z;
+		double wp = c->width[0], wq = c->mirror_lobe ? c->width[1] :
+		    c->width[1] * c->src.c.z;
 		double ex[2] = { -c->rec.hx, c->rec.hx };
 		double ey[2] = { -c->rec.hy, c->rec.hy };
 		map_feature fx[2], fy[2];
@@ -595,6 +635,9 @@ meter_flux(const meter_geom *geom, double g, const brdf_inst *b,
 	const meter_opts *o, meter_work *w, double *flux, double *err,
 	long *evals, int *status, err_rec *e)
 {
-	return meter_flux_tol(geom, g, b, o, o->rel_tol, 0.0, w, flux, err, evals,
-		status, NULL, e);
+	meter_opts eff = *o;
+
+	eff.max_evals = meter_budget(o);
+	return meter_flux_tol(geom, g, b, &eff, o->rel_tol, 0.0, w, flux, err,
+		evals, status, NULL, e);
 }

@@ -188,7 +188,8 @@ typedef struct flux_ctx {
 	double ks;              /* luminance of s S times the Fresnel scale */
 	aperture src, rec;
 	sample_frame frame;
-	double width;           /* lobe deviation (radians) */
+	double width[2];        /* lobe deviations (radians) along the
+	                         * apertures' x (in the plane) and y */
 	int mirror_lobe;
 	double rec_horizon;     /* receptor x of the horizon, or NaN */
 	cub_work *inner;

@@ -18,9 +18,22 @@ meter_opts_init(meter_opts *o)
 	memset(o, 0, sizeof *o);
 	o->rel_tol = 1e-5;
 	o->abs_tol = 1e-3;
-	o->max_evals = 50000000;
+	o->max_evals = 0;
 	o->fresnel_scale = 0;
 	o->weighting = BRDF_WEIGHT_SRGB;
+}
+
+long
+meter_budget(const meter_opts *o)
+{
+	double scale;
+
+	if (o->max_evals != 0)
+		return o->max_evals;
+	/* measured costs grow about 2.5 times per factor 1000 of rel_tol */
+	scale = o->rel_tol > 0.0 && o->rel_tol < 1e-5 ?
+		cbrt(1e-5 / o->rel_tol) : 1.0;
+	return (long)(METER_BUDGET_DEFAULT * fmin(scale, 1e3));
 }
 
 void
@@ -213,6 +226,7 @@ meter_read(const meter_instrument *ins, const meter_geom *geom,
 	meter_reading *out, err_rec *e)
 {
 	const meter_geom *g = geom != NULL ? geom : &ins->geom;
+	meter_opts eff = *o;
 	int rc;
 
 	memset(out, 0, sizeof *out);
@@ -220,6 +234,8 @@ meter_read(const meter_instrument *ins, const meter_geom *geom,
 	out->side[0] = out->side[1] = NUM_NAN;
 	if (!(o->rel_tol > 0.0 && o->rel_tol < 1.0) || !(o->abs_tol >= 0.0))
 		return err_set(e, ERR_INPUT, "tolerance out of range");
+	eff.max_evals = meter_budget(o);
+	o = &eff;
 	if (o->max_evals < 1000)
 		return err_set(e, ERR_INPUT, "evaluation budget %ld is below 1000",
 			o->max_evals);

@@ -6,10 +6,19 @@
  */
 #include "brdf_int.h"
 
+/* tan^2 of the unit half vector's polar angle from its components: as
+ * 1 - cos^2 it would keep only -log10(t2) + 16 digits, a noise the meter
+ * cannot integrate below t2 ~ 1e-12 (slopes of 1e-6). */
+static double
+half_tan2(vec3 h, double c2)
+{
+	return (h.x * h.x + h.y * h.y) / c2;
+}
+
 static double
 beckmann_d(double m, vec3 h)
 {
-	double c2 = h.z * h.z, t2 = (1.0 - c2) / c2;
+	double c2 = h.z * h.z, t2 = half_tan2(h, c2);
 
 	return exp(-t2 / (m * m)) / (NUM_PI * m * m * c2 * c2);
 }
@@ -72,7 +81,7 @@ const brdf_model brdf_cook_torrance = {
 static double
 ggx_d(double a, vec3 h)
 {
-	double c2 = h.z * h.z, t2 = (1.0 - c2) / c2, q = 1.0 + t2 / (a * a);
+	double c2 = h.z * h.z, t2 = half_tan2(h, c2), q = 1.0 + t2 / (a * a);
 
 	return 1.0 / (NUM_PI * a * a * c2 * c2 * q * q);
 }

@@ -623,9 +623,8 @@ main(int argc, char **argv)
 
 			rc = meter_read(mi[k], NULL, &b, &mo, &w, r, &e);
 			if (rc == ERR_OK && r->status != CUB_CONVERGED)
-				rc = err_set(&e, ERR_LIMIT, "%s: the reading did not "
-				    "converge within %ld model evaluations", mi[k]->id,
-				    mo.max_evals);
+				rc = err_set(&e, ERR_LIMIT, "%s: %s", mi[k]->id,
+				    r->note);
 			if (rc != ERR_OK) {
 				meter_work_free(&w);
 				return tool_fail(prog, &e);

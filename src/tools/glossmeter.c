@@ -426,7 +426,7 @@ main(int argc, char **argv)
 		{ .name = "-b", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
 		  .fn = tool_opt_budget, .dest = &o.max_evals,
 		  .metavar = "budget", .help = "Model evaluations allowed per "
-		  "reading (default 5e7)." },
+		  "reading (default 2e6, more below -t 1e-5)." },
 		{ .name = "-w", .kind = TOOL_CHOICE, .dest = &o.weighting,
 		  .choices = weights, .values = weight_values,
 		  .metavar = "srgb|radiance", .help = "Luminance weights of the "

@@ -40,7 +40,7 @@ read_at(const char *id, const meter_geom *g, const brdf_inst *b,
 	assert_int_equal(meter_read(ins, g, b, o, &w, &r, &e), ERR_OK);
 	meter_work_free(&w);
 	assert_int_equal(r.status, CUB_CONVERGED);
-	assert_true(r.evals > 0 && r.evals <= o->max_evals);
+	assert_true(r.evals > 0 && r.evals <= meter_budget(o));
 	return r;
 }
 
@@ -631,6 +631,83 @@ test_undefined_doi(void **state)
 	meter_work_free(&w);
 }
 
+/*
+ * Narrow microfacet lobes: Beckmann slopes of 1e-6 and GGX of 1e-6 to
+ * 5e-6 (the low end of their ranges) read the smooth dielectric they tend
+ * to -- 100 at the standard's index -- within the default budget, and
+ * Cook-Torrance as cheaply as Ward-GMD there.
+ */
+static void
+test_narrow_microfacets(void **state)
+{
+	static const char *ids[] = { "d523-20", "d523-60", "d523-85", "e430-30" };
+	static const struct { const char *model; double width; long most; } c[] = {
+		{ "cook-torrance", 1e-6, 40000 }, { "cook-torrance", 2e-6, 40000 },
+		{ "ggx", 1e-6, 600000 }, { "ggx", 5e-6, 600000 },
+	};
+	meter_opts o;
+	size_t k, i;
+
+	(void)state;
+	meter_opts_init(&o);
+	for (i = 0; i < sizeof c / sizeof c[0]; i++)
+		for (k = 0; k < sizeof ids / sizeof ids[0]; k++) {
+			brdf_inst b = material(c[i].model, NULL, 0, 1.0);
+			meter_reading r;
+
+			brdf_inst_set(&b, 0, c[i].width);
+			brdf_inst_set(&b, 1, 1.567);
+			b.colour[0] = b.colour[1] = b.colour[2] = 0.0;
+			r = read_at(ids[k], NULL, &b, &o);
+			/* E430's source image overfills its receptor: the
+			 * standard and a mirror of its index lose the same */
+			assert_close(r.value, 100.0, 0.02, 0);
+			assert_true(r.evals <= c[i].most);
+		}
+}
+
+/*
+ * An anisotropic lobe wide along the plane of incidence (alpha_x 0.1)
+ * and narrow across it: as alpha_y goes from 1e-3 to 1e-6 the reading
+ * tends to its limit (a line lobe), smoothly and cheaply, and the same
+ * lobe turned by 90 degrees with its widths swapped reads the same.
+ * (Mapped at the larger width in both axes it read the diffuse part
+ * alone, 'converged'.)
+ */
+static void
+test_anisotropic_small_width(void **state)
+{
+	static const double ays[] = { 1e-4, 1e-5, 1e-6 };
+	const char *ids[] = { "d523-20", "e430-30" };
+	meter_opts o;
+	size_t i, k;
+
+	(void)state;
+	meter_opts_init(&o);
+	for (k = 0; k < 2; k++) {
+		meter_geom g = meter_instrument_find(ids[k])->geom;
+		brdf_inst b = material("ward", "alpha_x", 0.1, 0.05);
+		meter_reading ref, r;
+
+		brdf_inst_set(&b, 1, 1e-3);
+		ref = read_at(ids[k], &g, &b, &o);
+		for (i = 0; i < sizeof ays / sizeof ays[0]; i++) {
+			brdf_inst_set(&b, 0, 0.1);
+			brdf_inst_set(&b, 1, ays[i]);
+			g.rotation = 0.0;
+			r = read_at(ids[k], &g, &b, &o);
+			assert_true(fabs(r.value - ref.value) <= r.err + ref.err);
+			assert_close(r.value, ref.value, 0, 1e-5);
+			assert_true(r.evals < 100000);
+			brdf_inst_set(&b, 0, ays[i]);
+			brdf_inst_set(&b, 1, 0.1);
+			g.rotation = 90.0;
+			assert_close(read_at(ids[k], &g, &b, &o).value, r.value, 0,
+				1e-12);
+		}
+	}
+}
+
 static void
 test_bad_geometry(void **state)
 {
@@ -697,6 +774,8 @@ main(void)
 		cmocka_unit_test(test_custom_instrument),
 		cmocka_unit_test(test_tilted_readings),
 		cmocka_unit_test(test_undefined_doi),
+		cmocka_unit_test(test_narrow_microfacets),
+		cmocka_unit_test(test_anisotropic_small_width),
 		cmocka_unit_test(test_bad_geometry),
 		cmocka_unit_test(test_budget_reported),
 	};
