@@ -6,6 +6,8 @@
 #                   then the unit and tool tests again under ASan + UBSan
 #   make demo       standard readings of example materials into out/
 #   make bench      accuracy-versus-cost tables
+#   make compat     vtrace's ray mode against Radiance's rtrace, when
+#                   Radiance is on PATH (nothing otherwise)
 #   make figures    data and plots into out/figures
 #   make install    tools, library, headers, gonio.pc, man pages, cal/;
 #                   PREFIX, DESTDIR honoured (make uninstall likewise)
@@ -77,7 +79,8 @@ ALL_CFLAGS  = $(WARN) -D_POSIX_C_SOURCE=200809L -Isrc -I$(BUILD)/gen -pthread \
 ALL_LDFLAGS = -pthread $(LDFLAGS) $(EXTRA_LDFLAGS)
 
 .PHONY: FORCE all deps deps-check check unit-tests tool-tests man-lint man-examples \
-	install-check regress sanitize valgrind demo bench figures install uninstall clean bless
+	install-check regress sanitize valgrind demo bench figures install uninstall clean bless \
+	compat
 .SUFFIXES:
 # Objects are intermediate files of the pattern rules; keep them.
 .SECONDARY:
@@ -224,6 +227,11 @@ install-check: all
 # the tolerance that script states; `make bless` replaces the references.
 regress: $(BINS)
 	@if [ -x scripts/regress ]; then scripts/regress $(BUILD) check; fi
+
+# vtrace -i against rtrace ray by ray; says so and does nothing without
+# Radiance on PATH (make check never needs it).
+compat: $(BINS)
+	@scripts/compat $(BUILD)
 
 bless: $(BINS)
 	@scripts/regress $(BUILD) bless
