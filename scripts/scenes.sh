@@ -97,15 +97,15 @@ scenes_geometry() {
 		x=-.27
 		for p in $VASE_PAINTS; do
 			RAYPATH="$top/cal" "$b/revolve" "$p-$coat" "vase_$p" \
-				'vz(t)' 'vr(t)' 117 -f vase.cal -t "$x" 0 0 -s || return 1
+				'vz(t)' 'vr(t)' 117 -f vase.cal -translate "$x" 0 0 -smooth || return 1
 			x=$(awk "BEGIN { print $x + .27 }")
 		done > "$f.tmp" && mv "$f.tmp" "$f" || return 1
 	done
 	f="$o/geom/shells.rad"
 	{ RAYPATH="$top/cal" "$b/psurf" "$SHELL_PAINT-g60" shell_g60 \
-		'shx(s,t)' 'shy(s,t)' 'shz(s,t)' 96 48 -f shell.cal -t -2.5 0 0 -s &&
+		'shx(s,t)' 'shy(s,t)' 'shz(s,t)' 96 48 -f shell.cal -translate -2.5 0 0 -smooth &&
 	  RAYPATH="$top/cal" "$b/psurf" "$SHELL_PAINT-g10" shell_g10 \
-		'shx(s,t)' 'shy(s,t)' 'shz(s,t)' 96 48 -f shell.cal -t 2.5 0 0 -s
+		'shx(s,t)' 'shy(s,t)' 'shz(s,t)' 96 48 -f shell.cal -translate 2.5 0 0 -smooth
 	} > "$f.tmp" && mv "$f.tmp" "$f"
 }
 

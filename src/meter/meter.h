@@ -60,6 +60,7 @@ typedef struct meter_instrument {
 
 int meter_instrument_count(void);
 const meter_instrument *meter_instrument_at(int i);
+/* The instrument of this id, in any case (D523-20 is d523-20), or NULL. */
 const meter_instrument *meter_instrument_find(const char *id);
 
 /*

@@ -7,6 +7,7 @@
  */
 #include "meter.h"
 
+#include <ctype.h>
 #include <string.h>
 
 #include "base/num.h"
@@ -51,9 +52,15 @@ meter_instrument_find(const char *id)
 {
 	int i;
 
-	for (i = 0; i < meter_instrument_count(); i++)
-		if (strcmp(instruments[i].id, id) == 0)
+	for (i = 0; i < meter_instrument_count(); i++) {
+		const char *a = instruments[i].id, *b = id;
+
+		/* ids are ASCII: D523-20 is d523-20 */
+		while (*a && tolower((unsigned char)*b) == *a)
+			a++, b++;
+		if (*a == '\0' && *b == '\0')
 			return &instruments[i];
+	}
 	return NULL;
 }
 

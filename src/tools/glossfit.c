@@ -71,20 +71,6 @@ instrument_list(const char *opt, const char *list,
 	return 0;
 }
 
-static void
-list_all(void)
-{
-	int i;
-
-	for (i = 0; i < meter_instrument_count(); i++) {
-		const meter_instrument *m = meter_instrument_at(i);
-
-		printf("%s\t%s\t%s\n", m->id, m->column, m->title);
-	}
-	printf("\n");
-	tool_list_models();
-}
-
 /* -t id value */
 static int
 opt_target(const tool_opt *o, char **arg, err_rec *e)
@@ -162,7 +148,7 @@ parse_args(int argc, char **argv, options *op)
 		{ .name = "-i", .kind = TOOL_STRING, .dest = &op->report_list,
 		  .metavar = "id,...", .help = "Also report these instruments' "
 		  "readings (without targets: d523-20,d523-60,d523-85)." },
-		{ .name = "-e", .kind = TOOL_REAL, .nval = 1, .lo = 1e-6,
+		{ .name = "-tol", .kind = TOOL_REAL, .nval = 1, .lo = 1e-6,
 		  .hi = 10.0, .dest = &op->fo.tol, .metavar = "tol",
 		  .help = "Tolerance of the fitted readings in their units." },
 		{ .name = "-F", .kind = TOOL_FLAG,
@@ -203,6 +189,7 @@ parse_args(int argc, char **argv, options *op)
 		{ .name = "-list", .kind = TOOL_FLAG, .dest = &op->list,
 		  .help = "List the instruments, and the models with their "
 		  "parameters." },
+		{ .name = "-e", .kind = TOOL_OLD, .new_name = "-tol" },
 		{ .name = NULL }
 	};
 	const tool_cmd cmd = { .prog = "glossfit", .operands = "",
@@ -218,7 +205,7 @@ parse_args(int argc, char **argv, options *op)
 		return rc;
 	free(ops);
 	if (op->list) {
-		list_all();
+		tool_list(stdout);
 		return TOOL_DONE;
 	}
 	return 0;

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/afile.h"
 #include "base/num.h"
 #include "base/parse.h"
 #include "meter/meter.h"
@@ -122,21 +123,6 @@ select_instruments(const char *list, const geom_override *go,
 	return 0;
 }
 
-static void
-list_instruments(void)
-{
-	int i;
-
-	for (i = 0; i < meter_instrument_count(); i++) {
-		const meter_instrument *m = meter_instrument_at(i);
-
-		printf("%s\t%s\t%s\ttheta %g\tsource %g x %g\treceptor %g x %g"
-		    "\toffset %g\n", m->id, m->column, m->title, m->geom.theta,
-		    m->geom.src[0], m->geom.src[1], m->geom.rec[0],
-		    m->geom.rec[1], m->offset);
-	}
-}
-
 static const char *
 status_name(int status)
 {
@@ -147,14 +133,14 @@ status_name(int status)
 /* v in width columns with prec digits, %f (fixed) or %g, or a dash when
  * it is not finite. */
 static void
-print_num(double v, int width, int prec, int fixed)
+print_num(FILE *fp, double v, int width, int prec, int fixed)
 {
 	if (!isfinite(v))
-		printf("%*s", width, "-");
+		fprintf(fp, "%*s", width, "-");
 	else if (fixed)
-		printf("%*.*f", width, prec, v);
+		fprintf(fp, "%*.*f", width, prec, v);
 	else
-		printf("%*.*g", width, prec, v);
+		fprintf(fp, "%*.*g", width, prec, v);
 }
 
 static int has_sides(const meter_instrument *m)
@@ -171,7 +157,7 @@ fresnel_applied(const brdf_inst *b, const meter_opts *o)
 
 /* One reading per instrument; rows of text. */
 static int
-print_readings(const selection *sel, const brdf_inst *b, const meter_opts *o,
+print_readings(FILE *fp, const selection *sel, const brdf_inst *b, const meter_opts *o,
 	int human, int *unconverged)
 {
 	meter_work w;
@@ -180,10 +166,10 @@ print_readings(const selection *sel, const brdf_inst *b, const meter_opts *o,
 
 	meter_work_init(&w);
 	if (human)
-		printf("%-9s %-32s %12s %10s %10s\n", "instrument", "reading",
+		fprintf(fp, "%-9s %-32s %12s %10s %10s\n", "instrument", "reading",
 		    "value", "error", "evals");
 	else
-		printf("instrument\treading\tvalue\terror\tevals\tstatus\t"
+		fprintf(fp, "instrument\treading\tvalue\terror\tevals\tstatus\t"
 		    "fresnel%s\n", o->sides ? "\tplus\tminus" : "");
 	for (i = 0; i < sel->n; i++) {
 		const meter_instrument *m = &sel->ins[i];
@@ -197,41 +183,41 @@ print_readings(const selection *sel, const brdf_inst *b, const meter_opts *o,
 			*unconverged = 1;
 		}
 		if (human) {
-			printf("%-10s %-32s ", m->id, m->title);
-			print_num(r.value, 12, 4, 1);
-			printf(" ");
-			print_num(r.err, 10, 2, 0);
-			printf(" %10ld%s\n", r.evals, r.status == METER_CONVERGED ?
+			fprintf(fp, "%-10s %-32s ", m->id, m->title);
+			print_num(fp, r.value, 12, 4, 1);
+			fprintf(fp, " ");
+			print_num(fp, r.err, 10, 2, 0);
+			fprintf(fp, " %10ld%s\n", r.evals, r.status == METER_CONVERGED ?
 			    "" : r.status == METER_BUDGET ? "  (budget spent)" :
 			    "  (undefined)");
 			if (o->sides && has_sides(m)) {
-				printf("%-10s %-32s ", "", "  side toward the source");
-				print_num(r.side[0], 12, 4, 1);
-				printf("\n%-10s %-32s ", "", "  side away from the source");
-				print_num(r.side[1], 12, 4, 1);
-				printf("\n");
+				fprintf(fp, "%-10s %-32s ", "", "  side toward the source");
+				print_num(fp, r.side[0], 12, 4, 1);
+				fprintf(fp, "\n%-10s %-32s ", "", "  side away from the source");
+				print_num(fp, r.side[1], 12, 4, 1);
+				fprintf(fp, "\n");
 			}
 		} else {
-			printf("%s\t%s\t", m->id, m->column);
-			print_num(r.value, 0, 6, 1);
-			printf("\t");
-			print_num(r.err, 0, 3, 0);
-			printf("\t%ld\t%s\t", r.evals, status_name(r.status));
+			fprintf(fp, "%s\t%s\t", m->id, m->column);
+			print_num(fp, r.value, 0, 6, 1);
+			fprintf(fp, "\t");
+			print_num(fp, r.err, 0, 3, 0);
+			fprintf(fp, "\t%ld\t%s\t", r.evals, status_name(r.status));
 			if (m->kind == METER_HAZE_INDEX && fresnel_applied(b, o))
-				printf("-");    /* two angles, two factors */
+				fprintf(fp, "-");    /* two angles, two factors */
 			else
-				printf("%.6g", fresnel_applied(b, o) ?
+				fprintf(fp, "%.6g", fresnel_applied(b, o) ?
 				    num_fresnel_dielectric(m->geom.std_ior,
 				    cos(m->geom.theta * NUM_DEGREE)) : 1.0);
 			if (o->sides && has_sides(m)) {
-				printf("\t");
-				print_num(r.side[0], 0, 6, 1);
-				printf("\t");
-				print_num(r.side[1], 0, 6, 1);
+				fprintf(fp, "\t");
+				print_num(fp, r.side[0], 0, 6, 1);
+				fprintf(fp, "\t");
+				print_num(fp, r.side[1], 0, 6, 1);
 			}
 			else if (o->sides)
-				printf("\t-\t-");
-			printf("\n");
+				fprintf(fp, "\t-\t-");
+			fprintf(fp, "\n");
 		}
 	}
 	meter_work_free(&w);
@@ -292,7 +278,7 @@ sweep_is_log(const brdf_model *m, const sweep *sw)
 }
 
 static int
-print_sweep(const selection *sel, const brdf_inst *base, const sweep *sw,
+print_sweep(FILE *fp, const selection *sel, const brdf_inst *base, const sweep *sw,
 	const meter_opts *o, int *unconverged)
 {
 	int log_scale = sweep_is_log(base->model, sw), i;
@@ -314,10 +300,10 @@ print_sweep(const selection *sel, const brdf_inst *base, const sweep *sw,
 		    sweep_set(&probe, sw->param, sw->hi, &e) != ERR_OK)
 			return tool_fail(prog, &e);
 	}
-	printf("%s", sw->param);
+	fprintf(fp, "%s", sw->param);
 	for (i = 0; i < sel->n; i++)
-		printf("\t%s\t%s_err", sel->ins[i].column, sel->ins[i].column);
-	printf("\n");
+		fprintf(fp, "\t%s\t%s_err", sel->ins[i].column, sel->ins[i].column);
+	fprintf(fp, "\n");
 	meter_work_init(&w);
 	for (k = 0; k < sw->n && rc == 0; k++) {
 		double t = sw->n > 1 ? (double)k / (double)(sw->n - 1) : 0.0;
@@ -328,7 +314,7 @@ print_sweep(const selection *sel, const brdf_inst *base, const sweep *sw,
 		err_clear(&e);
 		if ((rc = sweep_set(&b, sw->param, v, &e)) != ERR_OK)
 			break;
-		printf("%.9g", v);
+		fprintf(fp, "%.9g", v);
 		for (i = 0; i < sel->n; i++) {
 			meter_reading r;
 
@@ -341,36 +327,35 @@ print_sweep(const selection *sel, const brdf_inst *base, const sweep *sw,
 				    sel->ins[i].id, sw->param, v, r.note);
 				*unconverged = 1;
 			}
-			printf("\t");
-			print_num(r.value, 0, 6, 1);
-			printf("\t");
-			print_num(r.err, 0, 3, 0);
+			fprintf(fp, "\t");
+			print_num(fp, r.value, 0, 6, 1);
+			fprintf(fp, "\t");
+			print_num(fp, r.err, 0, 3, 0);
 		}
-		printf("\n");
+		fprintf(fp, "\n");
 	}
 	meter_work_free(&w);
 	if (rc != ERR_OK) {
-		fflush(stdout);
 		return tool_fail(prog, &e);
 	}
 	return 0;
 }
 
 static void
-print_material(const brdf_inst *b, const meter_opts *o)
+print_material(FILE *fp, const brdf_inst *b, const meter_opts *o)
 {
 	const brdf_model *m = b->model;
 	int k;
 
-	printf("model %s: %s\n", m->name, m->summary);
-	printf("colour %g %g %g, specularity %g, %s", b->colour[0],
+	fprintf(fp, "model %s: %s\n", m->name, m->summary);
+	fprintf(fp, "colour %g %g %g, specularity %g, %s", b->colour[0],
 	    b->colour[1], b->colour[2], b->spec, b->metal ? "metal" : "plastic");
 	for (k = 0; k < m->nparams; k++)
-		printf(", %s %g", m->params[k].name, b->p[k]);
-	printf("\nFresnel scaling: %s\n", !o->fresnel_scale ? "off" :
+		fprintf(fp, ", %s %g", m->params[k].name, b->p[k]);
+	fprintf(fp, "\nFresnel scaling: %s\n", !o->fresnel_scale ? "off" :
 	    m->has_fresnel ? "off (the model has its own Fresnel term)" :
 	    "specular part times F(standard, meter angle)");
-	printf("luminance weights: %s\n\n", o->weighting == BRDF_WEIGHT_SRGB ?
+	fprintf(fp, "luminance weights: %s\n\n", o->weighting == BRDF_WEIGHT_SRGB ?
 	    "sRGB (0.2126, 0.7152, 0.0722)" :
 	    "Radiance (0.265, 0.670, 0.065)");
 }
@@ -395,6 +380,22 @@ opt_sweep(const tool_opt *o, char **arg, err_rec *e)
 	return ERR_OK;
 }
 
+/* -o file; a number is the old -o offset, refused rather than read as a
+ * file name */
+static int
+opt_output(const tool_opt *o, char **arg, err_rec *e)
+{
+	double v;
+	err_rec scratch;
+
+	err_clear(&scratch);
+	if (parse_real(arg[1], arg[0], -1e300, 1e300, &v, &scratch) == ERR_OK)
+		return err_set(e, ERR_INPUT, "-o is the output file; the aspecular "
+		    "offset is -offset %s", arg[1]);
+	*(const char **)o->dest = arg[1];
+	return ERR_OK;
+}
+
 int
 main(int argc, char **argv)
 {
@@ -404,7 +405,8 @@ main(int argc, char **argv)
 	selection sel;
 	sweep sw;
 	brdf_inst b;
-	const char *ilist = NULL;
+	const char *ilist = NULL, *out = "-";
+	afile af;
 	const char *const weights[] = { "srgb", "radiance", NULL };
 	const int weight_values[] = { BRDF_WEIGHT_SRGB, BRDF_WEIGHT_RADIANCE };
 	char **ops;
@@ -417,10 +419,10 @@ main(int argc, char **argv)
 		{ .name = "-F", .kind = TOOL_FLAG, .dest = &o.fresnel_scale,
 		  .help = "Fresnel scaling: multiply the lobe of a model without a "
 		  "Fresnel term by F(standard, meter angle)." },
-		{ .name = "-t", .kind = TOOL_REAL, .nval = 1, .lo = 1e-13,
+		{ .name = "-rtol", .kind = TOOL_REAL, .nval = 1, .lo = 1e-13,
 		  .hi = 0.1, .dest = &o.rel_tol, .metavar = "reltol",
 		  .help = "Relative tolerance of each reading." },
-		{ .name = "-a", .kind = TOOL_REAL, .nval = 1, .lo = 0, .hi = 100,
+		{ .name = "-atol", .kind = TOOL_REAL, .nval = 1, .lo = 0, .hi = 100,
 		  .dest = &o.abs_tol, .metavar = "abstol",
 		  .help = "Absolute tolerance in gloss units." },
 		{ .name = "-b", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
@@ -447,7 +449,7 @@ main(int argc, char **argv)
 		  .hi = 1e9, .dest = go.rec, .seen = &go.have_rec,
 		  .metavar = "par perp", .help = "Receptor aperture, full widths "
 		  "in degrees." },
-		{ .name = "-o", .kind = TOOL_REAL, .nval = 1, .lo = -1e9,
+		{ .name = "-offset", .kind = TOOL_REAL, .nval = 1, .lo = -1e9,
 		  .hi = 1e9, .dest = &go.offset, .seen = &go.have_offset,
 		  .metavar = "offset", .help = "Aspecular offset of the side "
 		  "receptors in degrees." },
@@ -477,6 +479,11 @@ main(int argc, char **argv)
 		{ .name = "-list", .kind = TOOL_FLAG, .dest = &list,
 		  .help = "List the instruments, and the models with their "
 		  "parameters." },
+		{ .name = "-o", .kind = TOOL_CALL, .nval = 1, .fn = opt_output,
+		  .dest = &out, .metavar = "file", .help = "Write the readings to "
+		  "the file (default: standard output)." },
+		{ .name = "-t", .kind = TOOL_OLD, .new_name = "-rtol" },
+		{ .name = "-a", .kind = TOOL_OLD, .new_name = "-atol" },
 		{ .name = NULL }
 	};
 	const tool_cmd cmd = { .prog = "glossmeter", .operands = "",
@@ -498,9 +505,7 @@ main(int argc, char **argv)
 		return rc;
 	free(ops);
 	if (list) {
-		list_instruments();
-		printf("\n");
-		tool_list_models();
+		tool_list(stdout);
 		return tool_close_stdout(prog);
 	}
 	go.offset = fabs(go.offset);
@@ -511,11 +516,16 @@ main(int argc, char **argv)
 		ilist = "custom";
 	if (select_instruments(ilist, &go, &sel) != 0)
 		return 1;
+	if (afile_open(&af, out, &e) != ERR_OK)
+		return tool_fail(prog, &e);
 	if (human)
-		print_material(&b, &o);
-	rc = do_sweep ? print_sweep(&sel, &b, &sw, &o, &unconverged) :
-	    print_readings(&sel, &b, &o, human, &unconverged);
+		print_material(af.fp, &b, &o);
+	rc = do_sweep ? print_sweep(af.fp, &sel, &b, &sw, &o, &unconverged) :
+	    print_readings(af.fp, &sel, &b, &o, human, &unconverged);
+	if (rc == 0 && afile_commit(&af, &e) != ERR_OK)
+		rc = tool_fail(prog, &e);
 	if (rc != 0) {
+		afile_abort(&af);
 		fclose(stdout);
 		return rc;
 	}

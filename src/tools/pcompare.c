@@ -28,11 +28,11 @@ main(int argc, char **argv)
 	int wi = IMG_LUM_RADIANCE, nops;
 	char **ops;
 	tool_opt opts[] = {
-		{ .name = "-t", .kind = TOOL_REAL, .nval = 1, .lo = 0, .hi = 1e30,
+		{ .name = "-rmse", .kind = TOOL_REAL, .nval = 1, .lo = 0, .hi = 1e30,
 		  .dest = &tol_rmse, .metavar = "rel_rmse", .help = "Tolerance of "
 		  "the RMS difference relative to the reference's mean "
 		  "luminance." },
-		{ .name = "-m", .kind = TOOL_REAL, .nval = 1, .lo = 0, .hi = 1e30,
+		{ .name = "-max", .kind = TOOL_REAL, .nval = 1, .lo = 0, .hi = 1e30,
 		  .dest = &tol_max, .metavar = "rel_max", .help = "Tolerance of "
 		  "the largest difference relative to the mean luminance." },
 		{ .name = "-w", .kind = TOOL_CHOICE, .dest = &wi,
@@ -41,6 +41,8 @@ main(int argc, char **argv)
 		  "(default radiance)." },
 		{ .name = "-q", .kind = TOOL_FLAG, .dest = &quiet,
 		  .help = "Print only a comparison beyond tolerance." },
+		{ .name = "-t", .kind = TOOL_OLD, .new_name = "-rmse" },
+		{ .name = "-m", .kind = TOOL_OLD, .new_name = "-max" },
 		{ .name = NULL }
 	};
 	const tool_cmd cmd = { .prog = prog, .operands = "picture reference",

@@ -51,8 +51,9 @@ int tool_opt_budget(const tool_opt *o, char **arg, err_rec *e);
 /* Build the instance; ERR_INPUT with a message for unknown names. */
 int tool_material_make(const tool_material *tm, brdf_inst *b, err_rec *e);
 
-/* Print the model list with parameters (for -list). */
-void tool_list_models(void);
+/* -list of glossmeter and glossfit: the instruments with their
+ * geometry, then the models with their parameters. */
+void tool_list(FILE *fp);
 
 /*
  * Geometry generators (revolve, psurf): expressions of the parameters
@@ -74,9 +75,9 @@ int tool_gen_init(tool_gen *g, const char *const *params, int nparam,
 	err_rec *e);
 /* The generators' options as a table of TOOL_GEN_OPTS entries and the
  * end, written to out: -e expr and -f file (loaded into g's program in
- * their order), -t dx dy dz (into off), -s (sets *smooth; smooth_help
- * says what it does). */
-#define TOOL_GEN_OPTS 4
+ * their order), -translate dx dy dz (into off), -smooth (sets *smooth;
+ * smooth_help says what it does), and the old names -t and -s. */
+#define TOOL_GEN_OPTS 6
 void tool_gen_opts(tool_gen *g, double off[3], int *smooth,
 	const char *smooth_help, tool_opt *out);
 /* Add the expressions (named for messages), link, make the state. */

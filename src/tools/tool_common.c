@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "base/parse.h"
+#include "meter/meter.h"
 
 int
 tool_fail(const char *prog, const err_rec *e)
@@ -197,18 +198,28 @@ tool_material_make(const tool_material *tm, brdf_inst *b, err_rec *e)
 }
 
 void
-tool_list_models(void)
+tool_list(FILE *fp)
 {
 	int i, k;
+
+	for (i = 0; i < meter_instrument_count(); i++) {
+		const meter_instrument *m = meter_instrument_at(i);
+
+		fprintf(fp, "%s\t%s\t%s\ttheta %g\tsource %g x %g\treceptor %g x "
+			"%g\toffset %g\n", m->id, m->column, m->title, m->geom.theta,
+			m->geom.src[0], m->geom.src[1], m->geom.rec[0], m->geom.rec[1],
+			m->offset);
+	}
+	fprintf(fp, "\n");
 
 	for (i = 0; i < brdf_count(); i++) {
 		const brdf_model *m = brdf_at(i);
 
-		printf("%s\t%s\n", m->name, m->summary);
+		fprintf(fp, "%s\t%s\n", m->name, m->summary);
 		for (k = 0; k < m->nparams; k++) {
 			const brdf_param *p = &m->params[k];
 
-			printf("\t-p %s\t[%g, %g] default %g%s: %s\n", p->name,
+			fprintf(fp, "\t-p %s\t[%g, %g] default %g%s: %s\n", p->name,
 				p->lo, p->hi, p->def,
 				k == m->roughness ? " (-r)" : "", p->meaning);
 		}

@@ -55,11 +55,13 @@ tool_gen_opts(tool_gen *g, double off[3], int *smooth, const char *smooth_help,
 		{ .name = "-f", .kind = TOOL_CALL, .nval = 1, .fn = gen_load,
 		  .dest = g, .metavar = "file", .help = "A .cal file of "
 		  "definitions, looked up in RAYPATH (repeatable)." },
-		{ .name = "-t", .kind = TOOL_REAL, .nval = 3, .lo = -1e30,
+		{ .name = "-translate", .kind = TOOL_REAL, .nval = 3, .lo = -1e30,
 		  .hi = 1e30, .dest = off, .metavar = "dx dy dz",
 		  .help = "Translate the surface." },
-		{ .name = "-s", .kind = TOOL_FLAG, .dest = smooth,
+		{ .name = "-smooth", .kind = TOOL_FLAG, .dest = smooth,
 		  .help = smooth_help },
+		{ .name = "-t", .kind = TOOL_OLD, .new_name = "-translate" },
+		{ .name = "-s", .kind = TOOL_OLD, .new_name = "-smooth" },
 	};
 	int k;
 

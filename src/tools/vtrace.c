@@ -47,7 +47,7 @@ print_defaults(const settings *s)
 	char view[512];
 
 	render_view_format(&s->view, view, sizeof view);
-	printf("-x %d -y %d\n%s\n-s %d -n %d\n-ab %d -ad %d -av %g %g %g\n"
+	printf("-x %d -y %d\n%s\n-samples %d -threads %d\n-ab %d -ad %d -av %g %g %g\n"
 		"-st %g -ls %d -lr %d -lw %g -seed %lu\n-simulate %s\n", s->xres,
 		s->yres, view + 1, s->ro.samples, s->ro.threads, s->ro.ab, s->ro.ad,
 		s->ro.av[0], s->ro.av[1], s->ro.av[2], s->ro.st,
@@ -95,11 +95,11 @@ parse_args(settings *s, int argc, char **argv)
 		  .max = VT_MAX_OUT, .seen = &s->nout, .metavar = "file",
 		  .help = "Write the picture (.hdr .pic .exr .png) to the file; "
 		  "repeatable (default: HDR on standard output)." },
-		{ .name = "-f", .kind = TOOL_CHOICE, .dest = &s->format,
+		{ .name = "-format", .kind = TOOL_CHOICE, .dest = &s->format,
 		  .choices = formats, .values = format_values,
 		  .metavar = "hdr|exr|png", .help = "The format, whatever the "
 		  "suffix." },
-		{ .name = "-e", .kind = TOOL_REAL, .nval = 1, .lo = 1e-30,
+		{ .name = "-exposure", .kind = TOOL_REAL, .nval = 1, .lo = 1e-30,
 		  .hi = 1e30, .dest = &s->exposure, .metavar = "factor",
 		  .help = "Exposure (PNG pixels, HDR EXPOSURE=)." },
 		{ .name = "-x", .kind = TOOL_INT, .lo = 1, .hi = IMG_MAX_DIM,
@@ -119,10 +119,10 @@ parse_args(settings *s, int argc, char **argv)
 		{ .name = "-vf", .kind = TOOL_CALL, .nval = 1, .fn = opt_view,
 		  .dest = &s->view, .metavar = "file", .help = "View options "
 		  "from a file (a picture's VIEW= lines, or option lines)." },
-		{ .name = "-s", .kind = TOOL_INT, .lo = 1, .hi = 1 << 20,
+		{ .name = "-samples", .kind = TOOL_INT, .lo = 1, .hi = 1 << 20,
 		  .dest = &s->ro.samples, .metavar = "n", .help = "Samples per "
 		  "pixel (1: pixel centres)." },
-		{ .name = "-n", .kind = TOOL_INT, .lo = 0, .hi = 256,
+		{ .name = "-threads", .kind = TOOL_INT, .lo = 0, .hi = 256,
 		  .dest = &s->ro.threads, .metavar = "n", .help = "Threads (0: "
 		  "all processors)." },
 		{ .name = "-ab", .kind = TOOL_INT, .lo = 0, .hi = 100,
@@ -156,7 +156,7 @@ parse_args(settings *s, int argc, char **argv)
 		{ .name = "-allow-commands", .kind = TOOL_FLAG,
 		  .dest = &s->allow_commands, .help = "Run the !command lines of "
 		  "scene files." },
-		{ .name = "-i", .kind = TOOL_FLAG, .dest = &s->rays,
+		{ .name = "-rays", .kind = TOOL_FLAG, .dest = &s->rays,
 		  .help = "Ray mode: rays 'ox oy oz dx dy dz' on standard input, "
 		  "one 'r g b' radiance a line out." },
 		{ .name = "-stats", .kind = TOOL_FLAG, .dest = &s->stats,
@@ -164,6 +164,11 @@ parse_args(settings *s, int argc, char **argv)
 		  "time." },
 		{ .name = "-defaults", .kind = TOOL_FLAG, .dest = &s->defaults,
 		  .help = "Print the settings and exit." },
+		{ .name = "-f", .kind = TOOL_OLD, .new_name = "-format" },
+		{ .name = "-e", .kind = TOOL_OLD, .new_name = "-exposure" },
+		{ .name = "-s", .kind = TOOL_OLD, .new_name = "-samples" },
+		{ .name = "-n", .kind = TOOL_OLD, .new_name = "-threads" },
+		{ .name = "-i", .kind = TOOL_OLD, .new_name = "-rays" },
 		{ .name = NULL }
 	};
 	const tool_cmd cmd = { .prog = "vtrace", .operands = "[scene.rad ...]",
@@ -261,10 +266,10 @@ ray_mode(settings *s)
 
 	err_clear(&e);
 	if (s->nfiles == 0)
-		return usage_error("-i reads rays on standard input: name the "
+		return usage_error("-rays reads rays on standard input: name the "
 			"scene files");
 	if (s->nout > 0)
-		return usage_error("-i writes to standard output, not -o files");
+		return usage_error("-rays writes to standard output, not -o files");
 	if ((rc = read_scene(s, &sc, &c, &e)) == ERR_OK &&
 	    (rc = render_rays_read(stdin, "standard input", &rays, &n, &e)) ==
 	    ERR_OK) {

@@ -221,7 +221,11 @@ glossfit -t d523-20 >"$tmp/out" 2>"$tmp/err"
 # usage, system errors
 glossfit -h | grep -q '^usage: glossfit' || fail "-h"
 glossfit --help >"$tmp/help" || fail "--help"
-for o in -t -fit -range -like -match -i -F -hsum -w -b -o -n -u -regions \
+glossfit -t d523-20 80 -e 0.01 >"$tmp/old" 2>"$tmp/err" &&
+	glossfit -t d523-20 80 -tol 0.01 >"$tmp/new" && cmp -s "$tmp/old" "$tmp/new" &&
+	grep -q '^glossfit: -e is an old name: use -tol$' "$tmp/err" || fail "-e as -tol"
+glossfit -t D523-20 80 >/dev/null || fail "-t D523-20"
+for o in -t -fit -range -like -match -i -tol -F -hsum -w -b -o -n -u -regions \
     -inner-regions -inner-at -H -list -m -d -s -r -p -metal; do
 	grep -q -- "^  $o " "$tmp/help" || fail "--help lacks $o"
 done

@@ -124,6 +124,40 @@ bad "unknown parameter" -p beta 1
 bad "sweep of nothing" -sweep beta 0.1 1 3
 bad "fractional step count" -sweep rough 0.01 0.1 2.5
 
+# ---- renamed options ------------------------------------------------------
+# -o is the output file, whole or not at all; a number there is refused
+# with the new name of the offset
+glossmeter -m ward -s 0.05 -r 0.01 -i d523-60 >"$tmp/std.tsv"
+glossmeter -m ward -s 0.05 -r 0.01 -i d523-60 -o "$tmp/o.tsv" >"$tmp/out" ||
+	fail "-o file exited $?"
+cmp -s "$tmp/std.tsv" "$tmp/o.tsv" && [ ! -s "$tmp/out" ] ||
+	fail "-o file differs from standard output"
+glossmeter -o 2 -i custom 2>"$tmp/err" >"$tmp/out"
+[ $? -eq 1 ] && grep -q "the aspecular offset is -offset 2" "$tmp/err" ||
+	fail "-o number: $(cat "$tmp/err")"
+glossmeter -offset 2 -s 0.05 -r 0.05 >"$tmp/off2" &&
+	glossmeter -offset 0 -s 0.05 -r 0.05 >"$tmp/off0" &&
+	grep -q '^custom	' "$tmp/off2" && ! cmp -s "$tmp/off0" "$tmp/off2" || fail "-offset"
+glossmeter -i d523-20 -o "$tmp/no/such/dir/x.tsv" 2>"$tmp/err"
+[ $? -eq 2 ] || fail "unwritable -o: exit 2"
+# the old names still work, with a note
+glossmeter -m ward-gmd -r 0.01 -s 1 -d 0 0 0 -i d523-60 -rtol 1e-6 -atol 0 \
+	>"$tmp/new.tsv" 2>"$tmp/err" && [ ! -s "$tmp/err" ] || fail "-rtol -atol"
+glossmeter -m ward-gmd -r 0.01 -s 1 -d 0 0 0 -i d523-60 -t 1e-6 -a 0 \
+	>"$tmp/old.tsv" 2>"$tmp/err" || fail "old -t -a"
+cmp -s "$tmp/new.tsv" "$tmp/old.tsv" || fail "-t -a read differently"
+grep -q '^glossmeter: -t is an old name: use -rtol$' "$tmp/err" &&
+	grep -q '^glossmeter: -a is an old name: use -atol$' "$tmp/err" ||
+	fail "old name notes: $(cat "$tmp/err")"
+# instrument ids in any case; one -list for glossmeter and glossfit
+glossmeter -i D523-20,E430-DOI | awk 'NR > 1 { print $1 }' | tr '\n' ' ' |
+	grep -q '^d523-20 e430-doi $' || fail "-i D523-20,E430-DOI"
+glossmeter -list >"$tmp/list1" && glossfit -list >"$tmp/list2" &&
+	cmp -s "$tmp/list1" "$tmp/list2" || fail "-list differs from glossfit's"
+grep -q '^d523-60	G60	.*theta 60	source 0.75 x 2.5	receptor 4.4 x 11.7' "$tmp/list1" &&
+	grep -q '^ward-gmd	' "$tmp/list1" && grep -q '	-p alpha_x	' "$tmp/list1" ||
+	fail "-list lacks instruments or models"
+
 # messages that name the option and the count
 glossmeter -d 0.5 0.5 2>"$tmp/err"
 grep -q '^glossmeter: -d needs 3 numbers, got 2$' "$tmp/err" ||
@@ -135,8 +169,8 @@ grep -q '^glossmeter: unknown option -q$' "$tmp/err" ||
 # -h and --help print the usage and every option with a sentence
 glossmeter -h | grep -q '^usage: glossmeter' || fail "-h"
 glossmeter --help >"$tmp/help" || fail "--help exited $?"
-for o in -m -d -s -r -ry -p -metal -i -F -b -w -sides -hsum -g -S -R -std \
-    -rot -tilt -sweep -lin -log -H -list; do
+for o in -m -d -s -r -ry -p -metal -i -F -rtol -atol -b -w -sides -hsum -g \
+    -S -R -offset -std -rot -tilt -sweep -lin -log -H -list -o; do
 	grep -q "^  $o[ ].*[A-Za-z]" "$tmp/help" || grep -q "^  $o\$" "$tmp/help" ||
 		fail "--help lacks $o"
 done

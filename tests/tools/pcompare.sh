@@ -19,7 +19,7 @@ hdr b.hdr '\200\200\200\201\200\200\200\202'
 hdr c.hdr '\200\200\200\201'
 
 # identical: all zero, exit 0 even with tolerance 0
-out=$(pcompare -t 0 -m 0 a.hdr a.hdr) || fail "identical pictures: exit $?"
+out=$(pcompare -rmse 0 -max 0 a.hdr a.hdr) || fail "identical pictures: exit $?"
 case $out in
 *"rel_rmse 0	rel_max 0 at 0 0	rmse 0	max 0	mean_lum 1.004"*) ;;
 *) fail "identical: $out" ;;
@@ -33,22 +33,22 @@ case $out in
 *"rel_rmse 0.707	rel_max 1 at 1 0	rmse 0.7099	max 1.004	mean_lum 1.004"*) ;;
 *) fail "b against a: $out" ;;
 esac
-pcompare -q -t 0.71 b.hdr a.hdr > q.out || fail "-t 0.71 should pass"
+pcompare -q -rmse 0.71 b.hdr a.hdr > q.out || fail "-rmse 0.71 should pass"
 [ -s q.out ] && fail "-q printed for a pass"
-pcompare -q -t 0.70 b.hdr a.hdr > q.out
+pcompare -q -rmse 0.70 b.hdr a.hdr > q.out
 [ $? -eq 1 ] || fail "-t 0.70 should fail with 1"
 grep -q 'beyond tolerance' q.out || fail "-q says nothing on failure"
-pcompare -m 0.99 b.hdr a.hdr > /dev/null
+pcompare -max 0.99 b.hdr a.hdr > /dev/null
 [ $? -eq 1 ] || fail "-m 0.99 should fail with 1"
-pcompare -m 1.01 b.hdr a.hdr > /dev/null || fail "-m 1.01 should pass"
+pcompare -max 1.01 b.hdr a.hdr > /dev/null || fail "-max 1.01 should pass"
 
 # the exposure of an HDR picture is divided out
 vtrace_pic() {
 	printf 'void light sky 0 0 3 1 2 3\nsky source s 0 0 4 0 1 0 90\n' > s.rad
 	vtrace -x 8 -y 8 "$@" s.rad
 }
-vtrace_pic -o e1.hdr && vtrace_pic -e 4 -o e4.hdr || fail "vtrace"
-pcompare -t 0 e4.hdr e1.hdr > /dev/null || fail "exposure not divided out"
+vtrace_pic -o e1.hdr && vtrace_pic -exposure 4 -o e4.hdr || fail "vtrace"
+pcompare -rmse 0 e4.hdr e1.hdr > /dev/null || fail "exposure not divided out"
 # (1 2 3) is stored as RGBE 64 128 192 130, read back as (64.5 128.5
 # 192.5) / 64; its luminance with Rec. 709 weights is 1.8674, with
 # Radiance's 1.8078
@@ -65,16 +65,18 @@ pcompare a.hdr missing.hdr > /dev/null 2> err
 printf 'not a picture\n' > junk.hdr
 pcompare junk.hdr a.hdr > /dev/null 2> err
 [ $? -eq 1 ] || fail "junk picture accepted: $(cat err)"
-pcompare -t x a.hdr a.hdr > /dev/null 2> err
+pcompare -rmse x a.hdr a.hdr > /dev/null 2> err
 [ $? -eq 1 ] || fail "bad -t accepted"
 pcompare a.hdr > /dev/null 2> err
 [ $? -eq 1 ] || fail "one picture accepted"
 grep -q "2 operands expected (picture reference), got 1" err ||
 	fail "operand message: $(cat err)"
-pcompare a.hdr b.hdr -q -t 1 || fail "options after the pictures"
+pcompare a.hdr b.hdr -q -rmse 1 || fail "options after the pictures"
+pcompare -t 0 a.hdr a.hdr > /dev/null 2> err &&
+	grep -q "^pcompare: -t is an old name: use -rmse$" err || fail "old -t"
 pcompare -h > help || fail "-h"
 pcompare --help > help2 && cmp -s help help2 || fail "--help"
-for o in -t -m -w -q; do
+for o in -rmse -max -w -q; do
 	grep -q -- "^  $o .*[a-z]" help || fail "--help lacks $o"
 done
 

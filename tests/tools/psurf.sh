@@ -40,7 +40,7 @@ head -1 sq.rad | grep -q '^# psurf g sq s t 0 2 2$' || fail "header: $(head -1 s
 
 # a saddle cell is not planar: two triangles on the shorter diagonal,
 # (1,0)-(0,1) of length sqrt 2 (the other is sqrt 3)
-psurf g sd 's' 't' 's*t' 1 1 -t 0 0 1 > sd.rad || fail "saddle"
+psurf g sd 's' 't' 's*t' 1 1 -translate 0 0 1 > sd.rad || fail "saddle"
 flat sd.rad > got
 cat > want <<'END'
 g polygon sd.1 0 0 1 1 0 1 0 1 1
@@ -78,7 +78,7 @@ vtrace -vp 6 -6 2 -vd -1 1 -.2 -x 8 -y 8 -o car.hdr lit.rad car.rad ||
 # -s: the 8 x 4 sphere as 16 pole triangles and 16 quads split in two,
 # each a texfunc (smooth.cal, 17 reals) followed by the triangle it
 # modifies; nothing else
-psurf r b 'cos(2*PI*s)*sin(PI*t)' 'sin(2*PI*s)*sin(PI*t)' '-cos(PI*t)' 8 4 -s > bs.rad ||
+psurf r b 'cos(2*PI*s)*sin(PI*t)' 'sin(2*PI*s)*sin(PI*t)' '-cos(PI*t)' 8 4 -smooth > bs.rad ||
 	fail "sphere -s"
 awk 'BEGIN { RS = "" } !/^#/ { $1 = $1; print }' bs.rad | awk '
 	NR % 2 == 1 { if ($1 != "r" || $2 != "texfunc" || $3 != "b.t" (NR + 1) / 2 ||
@@ -95,7 +95,7 @@ solid bs_poly.rad | awk '{ exit !($1 == 48 && $2 < 1e-9 && $3 > 0) }' ||
 # the same
 grep -q texfunc b.rad sq.rad sd.rad && fail "texfunc without -s"
 k=0
-for opts in "-s -e 'R : 1;' -t 1 2 3" "-e 'R : 1;' -s -t 1 2 3" "-e 'R : 1;' -t 1 2 3 -s"; do
+for opts in "-smooth -e 'R : 1;' -translate 1 2 3" "-e 'R : 1;' -smooth -translate 1 2 3" "-e 'R : 1;' -translate 1 2 3 -smooth"; do
 	k=$((k + 1))
 	eval "psurf r b 'R*cos(2*PI*s)*sin(PI*t)' 'R*sin(2*PI*s)*sin(PI*t)' '-R*cos(PI*t)' 6 3 $opts" > o.rad ||
 		fail "-s in: $opts"
@@ -108,7 +108,7 @@ grep -q texfunc o1.rad && cmp -s o1.rad o2.rad && cmp -s o1.rad o3.rad ||
 # than the faceted one (a view inside the outline, so only shading
 # counts): RMS relative errors measured 0.19 faceted, 0.018 smoothed
 ball="'cos(2*PI*s)*sin(PI*t)' 'sin(2*PI*s)*sin(PI*t)' '-cos(PI*t)' 16 8"
-eval "psurf red ball $ball" > facet.rad && eval "psurf red ball $ball -s" > smooth.rad ||
+eval "psurf red ball $ball" > facet.rad && eval "psurf red ball $ball -smooth" > smooth.rad ||
 	fail "ball"
 echo 'red sphere ball 0 0 4 0 0 0 1' > exact.rad
 printf 'void plastic red 0 0 5 .6 .2 .1 0 0\nvoid light l 0 0 3 300 300 300\nl sphere lamp 0 0 4 4 -6 5 .5\n' > ml.rad
@@ -130,19 +130,19 @@ bad() {   # message fragment, arguments...
 	grep -q "^psurf: .*$frag" err || fail "message '$(cat err)' lacks '$frag'"
 }
 bad "at s = 0.75, t = 0" m x 's' 't' 'sqrt(.5 - s)' 4 2
-bad "at s = 0.75, t = 0" m x 's' 't' 'sqrt(.5 - s)' 4 2 -s
+bad "at s = 0.75, t = 0" m x 's' 't' 'sqrt(.5 - s)' 4 2 -smooth
 bad "y(s,t) expression" m x 's' ')' 't' 2 2
 bad "undefined" m x 's' 't' 'f(s)' 2 2
 bad "m" m x 's' 't' '0' 0 2
 bad "unknown option" m x 's' 't' '0' 2 2 -q
-bad "unknown option" m x 's' 't' '0' 2 2 -s -q
-bad "-t needs 3 numbers, got 1" m x 's' 't' '0' 2 2 -t 1 -s
+bad "unknown option" m x 's' 't' '0' 2 2 -smooth -q
+bad "-translate needs 3 numbers, got 1" m x 's' 't' '0' 2 2 -translate 1 -smooth
 psurf m x 's' 't' 2 2 > out 2> err
 [ $? -eq 1 ] && grep -q "7 operands expected (material name 'x(s,t)' 'y(s,t)' 'z(s,t)' m n), got 6" err ||
 	fail "too few arguments: $(cat err)"
 psurf -h > help || fail "-h"
 psurf --help > help2 && cmp -s help help2 || fail "--help"
-for o in -e -f -t -s; do
+for o in -e -f -translate -smooth; do
 	grep -q -- "^  $o .*[a-z]" help || fail "--help lacks $o"
 done
 

@@ -27,7 +27,7 @@ head -1 can.rad | grep -q "^# revolve m can 'if(t - .5, 1, 0)'" ||
 	fail "header line: $(head -1 can.rad)"
 
 # the same can traced the other way round: normals into the solid
-revolve m in 'if(t - .5, 0, 1)' 'if(t - .1, if(.9 - t, 1, 0), 0)' 3 -t 1 2 3 > in.rad ||
+revolve m in 'if(t - .5, 0, 1)' 'if(t - .1, if(.9 - t, 1, 0), 0)' 3 -translate 1 2 3 > in.rad ||
 	fail "inward can"
 flat in.rad > got
 cat > want <<'END'
@@ -79,7 +79,7 @@ bad "nseg" m x 't' 't' 2x
 bad "undefined" m x 'zz(t)' 't' 4
 bad "z(t) expression" m x 't +' 't' 4
 bad "unknown option -q" m x 't' 't' 4 -q
-bad "-t needs 3 numbers, got 2" m x 't' 't' 4 -t 1 2
+bad "-translate needs 3 numbers, got 2" m x 't' 't' 4 -translate 1 2
 bad "at t = 0" m x 'sqrt(t - .5)' 't' 4
 revolve m x 't' 't' 4 -f nope.cal > out 2> err
 [ $? -eq 2 ] && [ ! -s out ] && grep -q "nope.cal" err ||
@@ -87,9 +87,13 @@ revolve m x 't' 't' 4 -f nope.cal > out 2> err
 revolve m x 't' > out 2> err
 [ $? -eq 1 ] && grep -q "5 operands expected (material name 'z(t)' 'r(t)' nseg), got 3" err ||
 	fail "too few arguments: $(cat err)"
+revolve m x 't' 't' 2 -translate 1 2 3 -smooth | sed 1d > new.rad &&
+	revolve m x 't' 't' 2 -t 1 2 3 -s 2> err | sed 1d > old.rad &&
+	cmp -s new.rad old.rad && grep -q "^revolve: -s is an old name: use -smooth$" err ||
+	fail "old -t -s"
 revolve -h > help || fail "-h"
 revolve --help > help2 && cmp -s help help2 || fail "--help"
-for o in -e -f -t -s; do
+for o in -e -f -translate -smooth; do
 	grep -q -- "^  $o .*[a-z]" help || fail "--help lacks $o"
 done
 

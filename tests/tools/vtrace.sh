@@ -31,19 +31,19 @@ pixels a.hdr > pa; pixels b.hdr > pb
 cmp -s pa pb || fail "stdout and -o pictures differ"
 
 # PNG: width and height from IHDR; EXR by suffix and by -f
-vtrace $view -x 40 -y 40 -e 0.5 -o a.png s.rad || fail "png render"
+vtrace $view -x 40 -y 40 -exposure 0.5 -o a.png s.rad || fail "png render"
 size=$(od -An -tx1 -j16 -N8 a.png | tr -d ' \n')
 [ "$size" = "000000280000001d" ] || fail "png size $size (want 40 x 29)"
 vtrace $view -x 16 -y 16 -o a.exr s.rad || fail "exr render"
 [ "$(head -c 4 a.exr | od -An -tx1 | tr -d ' \n')" = "762f3101" ] ||
 	fail "exr magic"
-vtrace $view -x 16 -y 16 -f exr -o pic.out s.rad || fail "-f exr"
+vtrace $view -x 16 -y 16 -format exr -o pic.out s.rad || fail "-format exr"
 [ "$(head -c 4 pic.out | od -An -tx1 | tr -d ' \n')" = "762f3101" ] ||
 	fail "-f exr did not write OpenEXR"
 
 # the same bytes from 1 and 2 threads, with every kind of ray
-vtrace $view -x 48 -y 32 -s 4 -ab 1 -ad 4 -n 1 -o n1.hdr s.rad || fail "-n 1"
-vtrace $view -x 48 -y 32 -s 4 -ab 1 -ad 4 -n 2 -o n2.hdr s.rad || fail "-n 2"
+vtrace $view -x 48 -y 32 -samples 4 -ab 1 -ad 4 -threads 1 -o n1.hdr s.rad || fail "-threads 1"
+vtrace $view -x 48 -y 32 -samples 4 -ab 1 -ad 4 -threads 2 -o n2.hdr s.rad || fail "-threads 2"
 # the command lines differ by the -n value; compare the pixels
 pixels n1.hdr > p1; pixels n2.hdr > p2
 cmp -s p1 p2 || fail "pictures depend on the thread count"
@@ -55,7 +55,7 @@ pixels m.hdr > pm; cmp -s pa pm || fail "-o m.hdr -o ... differs from -o a.hdr"
 vtrace $view -x 40 -y 40 -o one.png s.rad || fail "png render"
 [ "$(head -c 4 m.exr | od -An -tx1 | tr -d ' \n')" = "762f3101" ] ||
 	fail "third -o is not OpenEXR"
-pcompare -t 0 m.png one.png > /dev/null || fail "-o png differs from one PNG"
+pcompare -rmse 0 m.png one.png > /dev/null || fail "-o png differs from one PNG"
 # -simulate all changes nothing in the picture
 vtrace $view -x 40 -y 40 -simulate all -o sim.hdr s.rad || fail "-simulate all"
 pixels sim.hdr > psim; cmp -s pa psim || fail "-simulate all changes the picture"
@@ -105,8 +105,8 @@ void plastic tile 0 0 5 .6 .5 .4 .05 0
 tile polygon t 0 0 12 -1 -1 0 1 -1 0 1 1 0 -1 1 0
 END
 printf '# eye above the tile\n0 -0.5 1 0 0.5 -1\n\n0 0 1 0 0 -1\n' > rays
-vtrace -i tile.rad < rays > rays.out || fail "-i"
-[ "$(wc -l < rays.out)" -eq 2 ] || fail "-i: $(wc -l < rays.out) lines for 2 rays"
+vtrace -rays tile.rad < rays > rays.out || fail "-rays"
+[ "$(wc -l < rays.out)" -eq 2 ] || fail "-rays: $(wc -l < rays.out) lines for 2 rays"
 awk 'NR == 1 {
 	c = 0.142; pi = atan2(0, -1); om = 2 * pi * (1 - cos(0.25 * pi / 180))
 	cv = 1 / sqrt(1.25); F = exp(-5.85 * cv) - 0.00287989916
@@ -114,15 +114,15 @@ awk 'NR == 1 {
 	want = 1000 * om * c * 0.6 * (1 - sv) * (1 - Fl) / pi
 	d = $1 / want - 1; if (d < 0) d = -d
 	exit !(NF == 3 && d < 1e-6) }' rays.out ||
-	fail "-i tile: $(head -n 1 rays.out)"
+	fail "-rays tile: $(head -n 1 rays.out)"
 # bad rays: a located message, exit 1, nothing on standard output
 check_bad_ray() {   # expected message fragment, input
-	printf '%s\n' "$2" | vtrace -i tile.rad > bad.out 2> err
+	printf '%s\n' "$2" | vtrace -rays tile.rad > bad.out 2> err
 	rc=$?
-	[ $rc -eq 1 ] || fail "-i exit $rc for: $2"
+	[ $rc -eq 1 ] || fail "-rays exit $rc for: $2"
 	grep -q "^vtrace: standard input:[0-9]*: .*$1" err ||
-		fail "-i message '$(cat err)' lacks '$1'"
-	[ ! -s bad.out ] || fail "-i partial output for: $2"
+		fail "-rays message '$(cat err)' lacks '$1'"
+	[ ! -s bad.out ] || fail "-rays partial output for: $2"
 }
 check_bad_ray "5 numbers where a ray needs 6" "0 0 1 0 0 -1
 0 0 1 0 0"
@@ -130,8 +130,8 @@ check_bad_ray "more than 6 numbers" "0 0 1 0 0 -1 7"
 check_bad_ray "dz: 'x' is not a finite number" "0 0 1 0 0 x"
 check_bad_ray "the direction is zero" "0 0 1 0 0 0"
 check_bad_ray "oy: 'inf' is not a finite number" "0 inf 1 0 0 -1"
-printf '0 0 1 0 0 -1\n' | vtrace -i > /dev/null 2> err
-[ $? -eq 1 ] && grep -q 'name the scene files' err || fail "-i without a scene"
+printf '0 0 1 0 0 -1\n' | vtrace -rays > /dev/null 2> err
+[ $? -eq 1 ] && grep -q 'name the scene files' err || fail "-rays without a scene"
 
 # glossfit's anisotropic materials render: plastic2, and metal2 with -metal
 glossfit -m ward-gmd -r .05 -ry .2 -o an.rad > /dev/null || fail "glossfit -ry"
@@ -152,6 +152,11 @@ vtrace -x 0 -o u.hdr s.rad 2> err; [ $? -eq 1 ] || fail "-x 0 accepted"
 vtrace -bogus s.rad 2> err; [ $? -eq 1 ] || fail "unknown option accepted"
 grep -q "unknown option -bogus" err || fail "unknown option message"
 vtrace s.rad -x 8 -y 8 -o after.hdr || fail "options after the scene"
+vtrace -x 8 -y 8 -s 2 -n 1 -o old.hdr s.rad 2> err &&
+	vtrace -x 8 -y 8 -samples 2 -threads 1 -o new.hdr s.rad &&
+	pixels old.hdr > pold && pixels new.hdr > pnew && cmp -s pold pnew &&
+	grep -q "^vtrace: -s is an old name: use -samples$" err ||
+	fail "old -s -n: $(cat err)"
 [ -s after.hdr ] || fail "options after the scene: no picture"
 vtrace -vp 1 2 -o u.hdr s.rad 2> err
 grep -q "vtrace: -vp needs 3 numbers, got 2" err || fail "-vp count message"
@@ -161,7 +166,7 @@ grep -q "cannot open 'missing.rad'" err || fail "missing file message"
 vtrace -h > help.txt || fail "-h"
 grep -q '^usage: vtrace' help.txt || fail "-h text"
 vtrace --help > help.txt || fail "--help"
-for o in -o -f -e -x -y -vp -vd -vu -vh -vv -vf -s -n -ab -ad -av -st -ls \
+for o in -o -format -exposure -x -y -vp -vd -vu -vh -vv -vf -samples -threads -ab -ad -av -st -ls \
     -lr -lw -seed -simulate -allow-commands -stats -defaults; do
 	grep -q -- "^  $o" help.txt || fail "--help lacks $o"
 done
