@@ -1,6 +1,7 @@
 /* Clear coat over a goniochromatic base coat (coat.h). */
 #include "coat.h"
 
+#include "cubature/cub.h"
 #include "fit/fit.h"
 #include "radout/radw.h"
 
@@ -347,4 +348,139 @@ coat_write_rad(FILE *fp, const char *name, const flop_base *b,
 	m.args = args;
 	m.nargs = n;
 	return radw_brtdfunc(fp, name, &m, e);
+}
+
+/* ---- energy --------------------------------------------------------------- */
+
+/* Quadrature of the albedo: tolerance and budget of each integral. */
+#define COAT_ALBEDO_TOL 1e-4
+#define COAT_ALBEDO_EVALS 400000L
+/* The glossy lobe's half vectors reach tan theta_h = COAT_LOBE_REACH alpha;
+ * beyond, the ward-gmd lobe is below exp(-COAT_LOBE_REACH^2). */
+#define COAT_LOBE_REACH 6.0
+
+struct albedo_ctx {
+	const flop_base *b;
+	const coat *c;
+	vec3 l;
+};
+
+/* The base (through the coat, if any) times cos theta_v, over
+ * x = (cos theta_v, phi_v), phi_v in [0, pi] (twice, by symmetry of the
+ * plane of incidence). */
+static int
+albedo_ss(const double *x, void *ctx, unsigned fdim, double *f, double *ferr)
+{
+	const struct albedo_ctx *a = ctx;
+	double st = num_safe_sqrt(1.0 - x[0] * x[0]);
+	vec3 v = v3(st * cos(x[1]), st * sin(x[1]), x[0]);
+	unsigned k;
+
+	(void)ferr;
+	if (a->c != NULL)
+		coat_ss_eval(a->c, a->l, v, f);
+	else
+		flop_base_eval(a->b, a->l, v, f);
+	for (k = 0; k < fdim; k++)
+		f[k] *= 2.0 * x[0];
+	return 0;
+}
+
+/* The glossy first surface times cos theta_v, over the half vector:
+ * x = (t, phi_h), tan theta_h = alpha t, dw_v = 4 (l.h) dw_h. */
+static int
+albedo_fs(const double *x, void *ctx, unsigned fdim, double *f, double *ferr)
+{
+	const struct albedo_ctx *a = ctx;
+	double al = a->c->alpha, th = atan(al * x[0]), sh = sin(th), lh;
+	vec3 h = v3(sh * cos(x[1]), sh * sin(x[1]), cos(th)), v;
+
+	(void)fdim;
+	(void)ferr;
+	f[0] = 0.0;
+	lh = v3_dot(a->l, h);
+	if (!(lh > 0.0))
+		return 0;
+	v = v3_sub(v3_scale(h, 2.0 * lh), a->l);
+	if (!(v.z > 0.0))
+		return 0;
+	f[0] = 2.0 * coat_fs_eval(a->c, a->l, v) * v.z * 4.0 * lh * sh *
+		al / (1.0 + al * al * x[0] * x[0]);
+	return 0;
+}
+
+int
+coat_albedo(const flop_base *b, const coat *c, double theta, double ss[3],
+	double *rest, err_rec *e)
+{
+	struct albedo_ctx a;
+	cub_rect dom = { { 0.0, 0.0 }, { 1.0, NUM_PI } };
+	cub_opts o = { 3, COAT_ALBEDO_TOL, COAT_ALBEDO_TOL, COAT_ALBEDO_EVALS,
+		NULL, 0 };
+	cub_result r;
+	cub_work w;
+	int rc, k;
+
+	a.b = b;
+	a.c = c;
+	a.l = v3(-sin(theta * NUM_DEGREE), 0.0, cos(theta * NUM_DEGREE));
+	*rest = 0.0;
+	cub_work_init(&w);
+	rc = cub_integrate(albedo_ss, &a, &dom, &o, &w, &r, e);
+	for (k = 0; k < 3; k++)
+		ss[k] = r.val[k];
+	if (rc == ERR_OK && c != NULL && c->surface == COAT_GLOSSY) {
+		cub_rect hd = { { 0.0, 0.0 }, { COAT_LOBE_REACH, NUM_PI } };
+
+		o.fdim = 1;
+		rc = cub_integrate(albedo_fs, &a, &hd, &o, &w, &r, e);
+		*rest = r.val[0];
+	}
+	if (c != NULL)
+		*rest += coat_mirror(c, a.l.z);
+	cub_work_free(&w);
+	return rc;
+}
+
+int
+coat_conserve(flop_base *b, coat *c, coat_energy *en, err_rec *e)
+{
+	flop_base *base = c != NULL ? &c->base : b;
+	double ss[COAT_ALBEDO_ANGLES][3], rest[COAT_ALBEDO_ANGLES], s = 1.0;
+	int i, k, rc;
+
+	memset(en, 0, sizeof *en);
+	base->scale = 1.0;
+	for (i = 0; i < COAT_ALBEDO_ANGLES; i++) {
+		if ((rc = coat_albedo(b, c, i, ss[i], &rest[i], e)) != ERR_OK)
+			return rc;
+		for (k = 0; k < 3; k++) {
+			double a = ss[i][k] + rest[i];
+
+			if (a > en->max_before) {
+				en->max_before = a;
+				en->theta_before = i;
+			}
+			if (a > COAT_ALBEDO_MAX) {
+				if (!(rest[i] < COAT_ALBEDO_MAX))
+					return err_set(e, ERR_INPUT, "the clear coat alone "
+						"reflects %.4g at %d degrees", rest[i], i);
+				s = fmin(s, (COAT_ALBEDO_MAX - rest[i]) / ss[i][k]);
+			}
+		}
+	}
+	base->scale = s;
+	if (c != NULL && b != NULL)
+		b->scale = s;
+	en->scale = s;
+	for (i = 0; i < COAT_ALBEDO_ANGLES; i++)
+		for (k = 0; k < 3; k++) {
+			double a = s * ss[i][k] + rest[i];
+
+			if (a > en->max) {
+				en->max = a;
+				en->theta = i;
+			}
+		}
+	return ERR_OK;
 }

@@ -187,4 +187,35 @@ int coat_cal_args(const coat *c, double args[FLOP_CAL_MAXARGS]);
 int coat_write_rad(FILE *fp, const char *name, const flop_base *b,
 	const coat *c, err_rec *e);
 
+/*
+ * Energy.  The directional-hemispherical reflectance (albedo) for light
+ * from incidence theta (degrees): ss[k] of the base part per channel (the
+ * base alone when c is NULL, else rho_ss through the coat), times the
+ * base's scale, and *rest of the coat's own grey part (the glossy lobe's,
+ * or the mirror's F(n, cos theta)), both integrated by adaptive cubature
+ * (cubature/cub.h) to 1e-6: the base over the cosine and azimuth of the
+ * view, the lobe over its half vectors.
+ */
+int coat_albedo(const flop_base *b, const coat *c, double theta, double ss[3],
+	double *rest, err_rec *e);
+
+/*
+ * The albedo of the material at the incidences 0, 1, .., 89 degrees; where
+ * a channel's exceeds COAT_ALBEDO_MAX (a margin of 1e-3 below 1 for the
+ * quadrature between the angles), the base is scaled down so that the
+ * largest is COAT_ALBEDO_MAX (the coat's own reflection is physics and
+ * stays).  The scale goes to the base of c (and to b) and into en.
+ * ERR_INPUT when the coat alone reflects that much.
+ */
+#define COAT_ALBEDO_ANGLES 90
+#define COAT_ALBEDO_MAX 0.999
+
+typedef struct coat_energy {
+	double max, theta;              /* largest albedo, and its incidence */
+	double max_before, theta_before;    /* the same before scaling */
+	double scale;                   /* the base's factor, 1 when unscaled */
+} coat_energy;
+
+int coat_conserve(flop_base *b, coat *c, coat_energy *en, err_rec *e);
+
 #endif

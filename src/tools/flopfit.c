@@ -36,6 +36,7 @@ struct options {
 	int skip_out_of_plane;
 	int human;
 	int summary;
+	int energy;             /* the albedo is needed: fit table, -H, -polar, -o */
 	/* tables and materials */
 	double curve_step;      /* -curve: > 0 */
 	double polar_theta;     /* -polar: illumination, degrees */
@@ -62,6 +63,7 @@ struct result {
 	coat co;                /* when o->coat */
 	double coat_gloss;      /* the first surface's reading at 20° */
 	int loo;                /* hold-out by leaving one out */
+	coat_energy energy;     /* albedo of the material, and the base's scale */
 };
 
 static void
@@ -298,6 +300,7 @@ parse_options(int argc, char **argv, struct options *o, int *first_file)
 		fprintf(stderr, "%s: -M names the material of -o\n", prog);
 		return 1;
 	}
+	o->energy = !o->summary && o->curve_step <= 0;
 	/* a table or a material shows one interpolant: the default, or the
 	 * first one named */
 	if ((!o->kinds_given || o->output != NULL) &&
@@ -373,7 +376,8 @@ fit_one(const struct options *o, const lab_space *sp, const flop_sample *s,
 	    || flop_base_init(&r->base, &r->curve, sp, o->norm, &e) != ERR_OK ||
 	    (o->coat && coat_init(&r->co, &r->base, o->coat == 1 ? COAT_MIRROR
 	    : COAT_GLOSSY, o->ior, o->alpha, o->ss, s->illumination, &e)
-	    != ERR_OK)) {
+	    != ERR_OK) || (o->energy && coat_conserve(&r->base, o->coat ?
+	    &r->co : NULL, &r->energy, &e) != ERR_OK)) {
 		if (e.file[0] == '\0')
 			snprintf(e.file, sizeof e.file, "%s", s->file), e.line = s->line;
 		return tool_fail(prog, &e);
@@ -437,6 +441,19 @@ print_polar(const struct options *o, const struct result *r, int nr)
 		}
 }
 
+/* The material's albedo, and the scaling that kept it at most 1. */
+static void
+print_energy(FILE *fp, const char *lead, const struct result *x)
+{
+	fprintf(fp, "%salbedo at most %.4f at %g degree incidence", lead,
+		x->energy.max, x->energy.theta);
+	if (x->energy.scale < 1)
+		fprintf(fp, "; the base is scaled by %.4f, without which it would be "
+			"%.4f at %g degrees", x->energy.scale, x->energy.max_before,
+			x->energy.theta_before);
+	fprintf(fp, "\n");
+}
+
 /* ---- Radiance materials --------------------------------------------------------- */
 
 /* A sample name as one Radiance word. */
@@ -468,6 +485,11 @@ write_materials(const struct options *o, const struct result *r, int nr)
 		char name[FLOP_NAME_MAX];
 
 		material_name(o, x->s, name, sizeof name);
+		if (x->energy.scale < 1) {
+			fprintf(stderr, "%s: note: sample '%s' (%s:%ld): ", prog,
+				x->s->name, x->s->file, x->s->line);
+			print_energy(stderr, "", x);
+		}
 		fprintf(af.fp, "%s# %s: sample '%s' (%s:%ld), %s through ",
 			i ? "\n" : "", prog, x->s->name, x->s->file, x->s->line,
 			x->curve.kind == FLOP_PCHIP ? "monotone cubic in ln g" :
@@ -490,6 +512,13 @@ write_materials(const struct options *o, const struct result *r, int nr)
 				x->coat_gloss, o->ss == COAT_SS_SUM ? "added as read (sum)" :
 				o->ss == COAT_SS_BARE ? "bare, put under the coat" :
 				"seen through the coat");
+		fprintf(af.fp, "# albedo at most %.4f (at %g deg incidence)",
+			x->energy.max, x->energy.theta);
+		if (x->energy.scale < 1)
+			fprintf(af.fp, "; base scaled by %.4f: %.4f at %g deg before",
+				x->energy.scale, x->energy.max_before, x->energy.theta_before);
+		fprintf(af.fp, "\n# diffuse part (front diffuse reals) %.6g %.6g %.6g\n",
+			x->base.diffuse[0], x->base.diffuse[1], x->base.diffuse[2]);
 		fprintf(af.fp, "# needs %s on RAYPATH\n", COAT_CAL_FILE);
 		rc = coat_write_rad(af.fp, name, &x->base, o->coat ? &x->co : NULL,
 			&e);
@@ -553,7 +582,7 @@ print_tsv(const struct result *r, int nr)
 		"\tdE00_max");
 	for (j = 0; j < na; j++)
 		printf("\tdE00@%g\tdE76@%g", ang[j], ang[j]);
-	printf("\tcmax\tclamped\trgb_min\n");
+	printf("\tcmax\tclamped\trgb_min\talbedo_max\talbedo_at\tbase_scale\n");
 	for (i = 0; i < nr; i++) {
 		const struct result *x = &r[i];
 
@@ -586,8 +615,9 @@ print_tsv(const struct result *r, int nr)
 			else
 				printf("\t-\t-");
 		}
-		printf("\t%.6g\t%.4f\t%.6g\n", x->base.cmax, x->base.clamped,
-			x->base.rgb_min);
+		printf("\t%.6g\t%.4f\t%.6g\t%.4f\t%g\t%.4f\n", x->base.cmax,
+			x->base.clamped, x->base.rgb_min, x->energy.max, x->energy.theta,
+			x->energy.scale);
 	}
 }
 
@@ -712,6 +742,7 @@ print_human(const struct options *o, const struct result *r, int nr)
 				x->base.rgb_min_gamma);
 		else
 			printf("; in gamut\n");
+		print_energy(stdout, "    ", x);
 	}
 }
 

@@ -115,7 +115,30 @@ near "$(col "$tmp/white.tsv" w lngamma flop_index)" 0 0 "white flop index"
 printf 'g 15 60 -100 60\ng 45 60 -100 60\ng 110 60 -100 60\n' >"$tmp/green.txt"
 flopfit -f quad "$tmp/green.txt" >"$tmp/green.tsv" || fail "green"
 near "$(col "$tmp/green.tsv" g quad clamped)" 1 0 "green clamped fraction"
-awk -F '\t' 'NR == 2 { exit !($NF < 0) }' "$tmp/green.tsv" || fail "green rgb_min < 0"
+awk -v m="$(col "$tmp/green.tsv" g quad rgb_min)" 'BEGIN { exit !(m < 0) }' ||
+	fail "green rgb_min < 0"
+
+# ---- energy: the albedo flopfit reports is at most 1 for every coat form ----
+printf 'w,45,15,100,0,0\nw,45,25,100,0,0\nw,45,45,100,0,0\nw,45,75,100,0,0\nw,45,110,100,0,0\n' \
+	>"$tmp/w100.csv"
+for coat in "" "-C mirror" "-r 0.05" "-g20 60" "-g60 60" "-g85 60"; do
+	for t in sum through bare; do
+		# shellcheck disable=SC2086
+		flopfit -f pchip $coat -t $t "$paints" "$tmp/w100.csv" >"$tmp/en.tsv" ||
+			fail "energy $coat -t $t"
+		awk -F '\t' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "albedo_max") c = i; next }
+			{ n++; if (!($c > 0 && $c <= 1)) bad++ } END { exit !(n == 18 && !bad) }' \
+			"$tmp/en.tsv" || fail "albedo above 1 with $coat -t $t"
+	done
+done
+# the L* = 100 white under a mirror coat seen through it reflects more than
+# it receives unless scaled; the material says so, and so does stderr
+flopfit -C mirror -o "$tmp/w.rad" "$tmp/w100.csv" 2>"$tmp/w.err" || fail "-o white"
+grep -q '^# albedo at most 0.9990 .*base scaled by 0.97' "$tmp/w.rad" ||
+	fail "scaled white comment: $(grep albedo "$tmp/w.rad")"
+grep -q "note: sample 'w'.*the base is scaled by" "$tmp/w.err" || fail "scaled white note"
+flopfit -H -C mirror "$tmp/w100.csv" | grep -q 'albedo at most 0.9990 at 89 degree incidence; the base is scaled' ||
+	fail "-H albedo line"
 
 # ---- layouts agree: wide and long, stdin, labels ------------------------------
 head -n 8 "$paints" >"$tmp/long.csv"      # comment, header, silver's 6 rows
@@ -155,8 +178,9 @@ flopfit -defaults | grep -q -- '-f pchip,quad -a all' || fail "-defaults"
 flopfit -defaults | grep -q -- '-n white' || fail "-defaults: -n white"
 near "$(col "$tmp/all.tsv" silver-metallic-paint pchip cmax)" 1 0 "default C_max"
 # -n peak: the brightest channel of silver (L* 108.56 at 15) is above 1
-flopfit -n peak -s silver-metallic-paint "$paints" |
-	awk -F '\t' 'NR == 2 { exit !($(NF - 2) > 1.1) }' || fail "-n peak C_max"
+flopfit -n peak -s silver-metallic-paint "$paints" >"$tmp/peak.tsv"
+awk -v m="$(col "$tmp/peak.tsv" silver-metallic-paint pchip cmax)" \
+	'BEGIN { exit !(m > 1.1) }' || fail "-n peak C_max"
 
 # ---- tables for plotting: -curve and -polar -------------------------------------
 flopfit -curve 5 -s pearl-paint "$paints" >"$tmp/curve.tsv" || fail "-curve"

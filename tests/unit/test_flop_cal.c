@@ -24,6 +24,7 @@
 #include "colour/coat.h"
 #include "colour/flop.h"
 #include "colour/lab.h"
+#include "meter/meter.h"
 
 static void
 test_cal_matches_library(void **state)
@@ -310,12 +311,205 @@ test_written_material_matches_library(void **state)
 	flop_set_free(&set);
 }
 
+
+/* ---- energy of the written material -------------------------------------------- */
+
+/*
+ * The directional-hemispherical reflectance of a written material for
+ * light from incidence theta (local frame, light on the -x side): the
+ * BRDF as the renderer computes it for direct light (the functions plus
+ * the front diffuse reals over pi), times cos theta_v, integrated over the
+ * views through their half vector h (v = 2 (l.h) h - l, dw_v = 4 (l.h)
+ * dw_h) in polar coordinates (theta_h, phi_h) about the normal, so that a
+ * narrow lobe is round about theta_h = 0 and the horizon is the end
+ * theta_max(phi_h) of each inner integral (v.z = R cos(2 theta_h + d) with
+ * d = atan2(sin t cos phi_h, cos t)): Gauss-Legendre (4 points) on panels
+ * in theta_h, doubling from 0.001 rad to step and then of width step, and
+ * the trapezoid rule (exact for trigonometric polynomials) in the
+ * periodic phi_h; plus the mirror expression at the mirror view.
+ * Independent of coat_albedo, which integrates over the view's cosine and
+ * azimuth by adaptive cubature.
+ */
+static void
+written_albedo(struct rad_eval *r, const trad_prim *m, double theta,
+	int npsi, double step, double alb[3])
+{
+	static const double gx[4] = { -0.8611363115940526, -0.3399810435848563,
+		0.3399810435848563, 0.8611363115940526 };
+	static const double gw[4] = { 0.3478548451374538, 0.6521451548625461,
+		0.6521451548625461, 0.3478548451374538 };
+	double t = theta * NUM_DEGREE;
+	vec3 l = v3(-sin(t), 0, cos(t)), lw = to_world(l);
+	vec3 rr = v3(sin(t), 0, cos(t));
+	double lv[4] = { lw.x, lw.y, lw.z, 1e-3 };
+	err_rec e;
+	int k, g, j;
+
+	err_clear(&e);
+	rad_eval_ray(r, rr);
+	for (k = 0; k < 3; k++) {
+		double refl;
+
+		if (cal_eval_var(r->st, r->refl[k], &refl, &e) != ERR_OK)
+			fail_msg("%s", e.msg);
+		alb[k] = refl;
+	}
+	for (j = 0; j < npsi; j++) {
+		double ps = 2 * NUM_PI * j / npsi, cp = cos(ps), sp = sin(ps);
+		double gmax = 0.5 * (NUM_PI / 2 - atan2(sin(t) * cp, cos(t)));
+		double a = 0, b = fmin(0.001, gmax);
+
+		for (;;) {
+			for (g = 0; g < 4; g++) {
+				double gg = 0.5 * (a + b) + 0.5 * (b - a) * gx[g];
+				vec3 h = v3(sin(gg) * cp, sin(gg) * sp, cos(gg));
+				double lh = v3_dot(l, h);
+				vec3 v = v3_sub(v3_scale(h, 2 * lh), l);
+				double w = 0.5 * (b - a) * gw[g] * sin(gg) * 2 * NUM_PI / npsi *
+					4 * lh;
+
+				if (!(v.z > 0))
+					continue;
+				rad_eval_ray(r, v);
+				for (k = 0; k < 3; k++) {
+					double f;
+
+					if (cal_call(r->st, r->fn[k], lv, 4, &f, &e) != ERR_OK)
+						fail_msg("%s", e.msg);
+					alb[k] += (f + m->real[k] / NUM_PI) * v.z * w;
+				}
+			}
+			if (b >= gmax)
+				break;
+			a = b;
+			b = fmin(b < step ? 2 * b : b + step, gmax);
+		}
+	}
+}
+
+/*
+ * Every shipped paint and an L* = 100 white, under the defaults of
+ * flopfit (pchip at every positive angle, -n white, sRGB, D65/2), bare and
+ * under every coat (mirror; glossy -r 0.05, -g20 60, -g60 60, -g85 60)
+ * with every base form (sum, through, bare), made energy-conserving by
+ * coat_conserve and written by coat_write_rad: the albedo of the text,
+ * integrated independently, is at most 1 at the incidences 0..89 (every
+ * 5 degrees and 89 for the white, which is the one that needs scaling;
+ * 0, 40, 80 with a coarser rule, and 89, for the paints); and it agrees
+ * with coat_albedo within 1e-2 (the coarse rule's error; the adaptive one
+ * agrees with a fine rule to 1e-5).
+ */
+static void
+test_written_energy(void **state)
+{
+	static const double fit_white[5] = { 15, 25, 45, 75, 110 };
+	const char *gloss_ins[3] = { "d523-20", "d523-60", "d523-85" };
+	double alphas[5] = { 0, 0.05, 0, 0, 0 };
+	flop_set set;
+	lab_space sp;
+	err_rec e;
+	int pi, cf, form, k, n = 0;
+	double worst = 0, diff = 0;
+	FILE *fp;
+
+	(void)state;
+	err_clear(&e);
+	fp = fopen(test_path("tests/data/paints/derived_multiangle_lab.csv"), "r");
+	assert_non_null(fp);
+	flop_set_init(&set);
+	assert_int_equal(flop_read(fp, "paints", 0, &set, &e), ERR_OK);
+	fclose(fp);
+	assert_int_equal(lab_space_init(&sp, "d65/2", "srgb", &e), ERR_OK);
+	for (k = 0; k < 3; k++)
+		assert_int_equal(coat_alpha_for_gloss(1.5,
+			meter_instrument_find(gloss_ins[k]), 60, &alphas[2 + k], &e),
+			ERR_OK);
+	for (pi = 0; pi <= set.n; pi++) {
+		flop_sample white, *s = pi < set.n ? &set.s[pi] : &white;
+		flop_curve c;
+
+		if (pi == set.n) {
+			memset(&white, 0, sizeof white);
+			strcpy(white.name, "white");
+			white.illumination = 45;
+			white.n = 5;
+			for (k = 0; k < 5; k++) {
+				white.r[k].aspecular = fit_white[k];
+				white.r[k].lab[0] = 100;
+			}
+		}
+		assert_int_equal(flop_fit(s, FLOP_PCHIP, FLOP_CLAMP_HOLD, NULL, 0, &c,
+			&e), ERR_OK);
+		for (cf = -1; cf < 5; cf++)
+			for (form = 0; form < 3; form++) {
+		flop_base b;
+		coat co;
+		coat_energy en;
+		trad_prim m;
+		struct rad_eval r;
+		char *text = NULL;
+		size_t len = 0;
+		FILE *mem;
+		int ti, every = pi == set.n;
+
+		if (cf < 0 && form > 0)
+			continue;       /* no coat: one form */
+		assert_int_equal(flop_base_init(&b, &c, &sp, FLOP_NORM_WHITE, &e),
+			ERR_OK);
+		if (cf >= 0)
+			assert_int_equal(coat_init(&co, &b, cf == 0 ? COAT_MIRROR
+				: COAT_GLOSSY, 1.5, alphas[cf], (enum coat_ss)form,
+				s->illumination, &e), ERR_OK);
+		assert_int_equal(coat_conserve(&b, cf >= 0 ? &co : NULL, &en, &e),
+			ERR_OK);
+		mem = open_memstream(&text, &len);
+		assert_non_null(mem);
+		assert_int_equal(coat_write_rad(mem, "paint", &b, cf >= 0 ? &co : NULL,
+			&e), ERR_OK);
+		assert_int_equal(fclose(mem), 0);
+		assert_int_equal(trad_parse(text, &m, 1), 1);
+		free(text);
+		rad_eval_open(&m, &r);
+		for (ti = 0; ti < 90; ti += every ? 5 : 40)
+			for (int fine = 0; fine < (ti == 80 ? 3 : 1); fine++) {
+			/* and 85, 89 */
+			int tj = ti + (fine == 1 ? 5 : fine == 2 ? 9 : 0);
+
+			if (!every && fine == 1)
+				continue;
+			double alb[3], ss[3], rest;
+			int fine_rule = every || tj == 89;
+
+			written_albedo(&r, &m, tj, fine_rule ? 24 : 12,
+				fine_rule ? 0.15 : 0.3, alb);
+			assert_int_equal(coat_albedo(&b, cf >= 0 ? &co : NULL, tj, ss,
+				&rest, &e), ERR_OK);
+			for (k = 0; k < 3; k++) {
+				if (!(alb[k] <= 1.0))
+					fail_msg("%s, coat %d, form %d: albedo %.6f at %d "
+						"(coat_albedo: base %.6f coat %.6f)", s->name, cf, form,
+						alb[k], tj, ss[k], rest);
+				worst = fmax(worst, alb[k]);
+				diff = fmax(diff, fabs(alb[k] - ss[k] - rest));
+				n++;
+			}
+			}
+		rad_eval_close(&r);
+			}
+	}
+	print_message("written albedo: %d checked, largest %.5f, largest "
+		"difference from coat_albedo %.2e\n", n, worst, diff);
+	assert_true(diff < 1e-2);
+	flop_set_free(&set);
+}
+
 int
 main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_cal_matches_library),
 		cmocka_unit_test(test_written_material_matches_library),
+		cmocka_unit_test(test_written_energy),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
