@@ -9,42 +9,78 @@
  * illuminator: at 45° illumination, gamma = 110 puts the detector at 65°
  * on the source side, gamma = -15 at 60° on the far side.
  *
- * Input (flop_read).  Text lines; '#' outside double quotes starts a
- * comment; blank lines are skipped; CRLF and a UTF-8 byte-order mark are
- * accepted.  When the first data line holds a comma, fields are separated
- * by commas (surrounding blanks trimmed, "..." quotes a field, "" inside
- * it is one quote); otherwise by runs of blanks and tabs.  Two layouts:
+ * Input (flop_read).  Tables as instruments and spreadsheets export them.
  *
- *   long, one reading a line:
- *       sample, illumination, aspecular, L*, a*, b*
- *       sample, geometry, L*, a*, b*        (geometry label, e.g. 45as15)
- *       sample, aspecular, L*, a*, b*       (45° illumination)
- *     A header line is optional.  With a header, columns are found by name
- *     (case ignored): sample|name|id|specimen, illumination|illum|
- *     illumination_deg|illum_deg|incidence, aspecular|aspecular_deg|aspec|
- *     as|gamma, geometry|geom, L|L*, a|a*, b|b*; c|c*|chroma|h|hab|hue are
- *     ignored (they follow from a* and b*).  Without a named sample column
- *     the first column is the sample.
+ *   Text.  A UTF-8 byte-order mark, CRLF line ends and Excel's "sep=X"
+ *   first line are accepted.  A comment is a line whose first non-blank
+ *   character is '#'; a '#' anywhere else is text (panel names hold it).
+ *   Blank lines are skipped.  The delimiter is ',', ';', tab or runs of
+ *   blanks: "sep=" names it, else it is the one that splits the header
+ *   into recognised column names (with the most of them; ties in that
+ *   order).  Fields may be quoted "..." ("" is a quote inside); blanks
+ *   around fields are trimmed; empty fields at the end of a line are
+ *   dropped and missing ones are empty.  With a delimiter other than ','
+ *   numbers may have a decimal comma.
  *
- *   wide, one sample a line, header required:
- *       sample, 45as15_L, 45as15_a, 45as15_b, 45as45_L, ...
- *     Each column after the first is <geometry><sep><channel> or
- *     <channel><sep><geometry>, sep one of _ . : and channel L, a, b
- *     (optionally with '*'; C and h columns are ignored).  Every geometry
- *     needs its L, a and b columns.
+ *   Header.  The first line whose fields are mostly recognised column
+ *   names and include a colour channel; lines before it (an instrument's
+ *   preamble) are skipped with a note, but a line that looks like
+ *   readings before any header is refused: a table without a header is
+ *   read only when its columns are named (flop_read_columns), because
+ *   L*a*b* and L*C*h° readings look alike.  A column name is a quantity
+ *   word, with optional geometry and white in any order, case ignored:
+ *     sample:   Name, Sample, Sample name, ID, Specimen, Panel, ...
+ *     geometry: Geometry, Geom, Angle (values are labels or angles)
+ *     angles:   Illumination, Illum, Incidence; Aspecular, Aspec, As, Gamma
+ *     channels: L* L a* a b* b, C* C*ab Chroma, h h° hab Hue; a '*' and a
+ *               white "(D65/10)", "(D65-10)", " D65/10", "(D50/2°)" may
+ *               decorate them: the white must be the same for every
+ *               channel column and is kept in the set (flop_set.white).
+ *   Columns of known kinds that are not needed are ignored with one note a
+ *   kind: display r,g,b (bare r, g, b in that order; a bare b elsewhere is
+ *   b*), Date/Time, dE, dL* and other differences, Sa/Si/G sparkle and
+ *   graininess, comments, instrument serials, flop index, spectral
+ *   columns (400, 400nm, R400, 45as15_400) when L*a*b* are present (a
+ *   table of spectral columns only is refused: spectral data is not
+ *   read).  An unknown word is ignored with a note naming it; a column
+ *   that carries a geometry or a '*' but cannot be read is an error that
+ *   names it.  Without a named sample column the first column is the
+ *   sample when its name is not otherwise recognised.
  *
- * Geometry labels, case ignored: <illumination>as<aspecular>, the
- * aspecular angle signed with '-', '+' or 'minus': 45as15, 45as-15,
- * 45asMinus15, 15as80, 45as15.5.  An azimuth suffix az<angle> marks an
- * out-of-plane geometry (MA98 style 45as25az90): refused, or skipped with
- * FLOP_READ_SKIP_OUT_OF_PLANE (the set counts what it skipped); az0 is
- * in-plane.
+ *   Layouts.  Long: channel columns without a geometry, one reading a row,
+ *   its geometry from a Geometry column (a label, or an aspecular angle)
+ *   or an Aspecular column, its illumination from the label or an
+ *   Illumination column (they must agree).  Wide: channel columns with a
+ *   geometry ("L*15", "a* -15°", "L*_-15", "45°as-15° L*", "45as15_L",
+ *   "L*45as15"), one sample a row; its other columns as in long tables.
+ *   A reading needs L*, a*, b*, or L*, C*, h° (converted: a* = C* cos h,
+ *   b* = C* sin h); when both are given a*, b* are read.  A reading whose
+ *   channel fields are all empty is skipped with a note.
  *
- * Readings are grouped into samples by name within one file, in any order.
- * Each sample keeps its own illumination angle, which must be the same for
- * all its readings (0 < illumination < 90), and needs at least 3 distinct
- * aspecular angles with the detector above the horizon.  Every error is
- * reported with file:line.
+ *   Illumination.  A geometry without one ("as15", "15", "L*15") takes
+ *   the row's Illumination column, else 45°; that default is refused when
+ *   the table names another illumination anywhere.
+ *
+ * Geometry labels, case ignored: [<illumination>[°]]as<aspecular>[°], the
+ * aspecular angle signed with '-', U+2212, '+' or "minus": 45as15,
+ * 45as-15, 45°as-15°, 45ºas15º, 45asMinus15, 15as80, 45as15.5, as15; a
+ * bare signed angle (-15, 15°) where an angle is expected.  An azimuth
+ * suffix az<angle> marks an out-of-plane geometry (MA98 style 45as25az90):
+ * refused, or skipped with FLOP_READ_SKIP_OUT_OF_PLANE (the set counts
+ * what it skipped); az0 is in-plane.
+ *
+ * Samples.  Readings are grouped by panel name and illumination within one
+ * file, in any order: both illuminations of one instrument (15° and 45°
+ * on an MA-T12) are two samples of the panel, named "<panel> @<illum>"
+ * (e.g. "Panel A @15") when the panel has more than one in its file.
+ * Each needs at least 3 distinct aspecular angles with the detector above
+ * the horizon (0 < illumination < 90).  Readings at negative aspecular
+ * angles (toward the source) are kept, for tables, and noted: no fit uses
+ * them (below).  Every error is reported with file:line.
+ *
+ * Notes.  What the reader skipped or assumed (preamble lines, ignored
+ * columns, the 45° default, negative angles, empty readings) is kept in
+ * the set as one-line "file:line: text" notes for the caller to show.
  *
  * Interpolants (flop_fit), per channel (L*, a*, b*):
  *
@@ -90,6 +126,8 @@
 
 #define FLOP_MAX_ANGLES 32      /* readings per sample */
 #define FLOP_NAME_MAX 128       /* sample name, with its terminator */
+/* a panel name as read: room is left for " @<illumination>" */
+#define FLOP_PANEL_MAX (FLOP_NAME_MAX - 24)
 
 /* ---- readings ------------------------------------------------------------------ */
 
@@ -100,7 +138,8 @@ typedef struct flop_reading {
 } flop_reading;
 
 typedef struct flop_sample {
-	char name[FLOP_NAME_MAX];
+	char name[FLOP_NAME_MAX];       /* panel, with " @illum" if it has two */
+	char panel[FLOP_PANEL_MAX];     /* as in the file */
 	char file[256];         /* input it came from */
 	long line;              /* its first line */
 	double illumination;    /* degrees from the normal */
@@ -117,6 +156,13 @@ typedef struct flop_set {
 	char skipped_label[32];     /* the first one, for a warning */
 	char skipped_file[256];
 	long skipped_line;
+	/* CIELAB white of the column headers ("d65/10"; "" when none said) */
+	char white[16];
+	char white_file[256];
+	long white_line;
+	/* what the reader skipped or assumed: "file:line: text" */
+	char **notes;
+	int nnotes;
 } flop_set;
 
 enum {
@@ -131,7 +177,17 @@ void flop_set_free(flop_set *set);
 int flop_read(FILE *fp, const char *file, int flags, flop_set *set,
 	err_rec *e);
 
-/* Parse a whole geometry label.  ERR_INPUT when it is not one; *azimuth is
+/* The same for a table without a header: columns names its columns,
+ * comma-separated, in the header grammar ("sample,geometry,L,a,b",
+ * "name,illum,aspec,L,C,h").  NULL: the table has a header. */
+int flop_read_columns(FILE *fp, const char *file, int flags,
+	const char *columns, flop_set *set, err_rec *e);
+
+/* a* and b* of chroma C* and hue angle h (degrees). */
+void flop_lch_to_lab(double c, double h, double *a, double *b);
+
+/* Parse a whole geometry label that names its illumination (45as15, not
+ * as15).  ERR_INPUT when it is not one; *azimuth is
  * 0 for an in-plane label. */
 int flop_geometry(const char *label, double *illumination, double *aspecular,
 	double *azimuth);

@@ -88,10 +88,11 @@ l110=$(awk -F '\t' '$1 == "silver-metallic-paint" && $4 == "lngamma" {
 near "$l110" 8.72 1e-6 "lngamma through L*110"
 
 # ---- a synthetic paint: L* = 100 - 2 g + 0.0125 g^2 (minimum at 80) --------
+echo sample,illum,aspecular,L,a,b >"$tmp/syn.csv"
 for g in 15 25 45 75 110; do
 	awk -v g=$g 'BEGIN { printf "syn,45,%g,%.10g,%.10g,%.10g\n", g,
 		100 - 2 * g + 0.0125 * g * g, 0.1 * g, -0.05 * g }'
-done >"$tmp/syn.csv"
+done >>"$tmp/syn.csv"
 flopfit -f quad -a all "$tmp/syn.csv" >"$tmp/syn.tsv" || fail "synthetic fit"
 near "$(col "$tmp/syn.tsv" syn quad L_c0)" 100 1e-8 "synthetic c0"
 near "$(col "$tmp/syn.tsv" syn quad L_c1)" -2 1e-9 "synthetic c1"
@@ -104,7 +105,8 @@ near "$(col "$tmp/syn.tsv" syn quad dE76_mean)" 0 1e-6 "quadratic data, quadrati
 # flop index from the fit (no reading at 110 here? there is: measured)
 [ "$(col "$tmp/syn.tsv" syn quad fi_from)" = measured ] || fail "synthetic fi_from"
 # a perfect diffuser: in gamut, peak 1
-printf 'w 15 100 0 0\nw 45 100 0 0\nw 110 100 0 0\n' >"$tmp/white.txt"
+printf 'sample aspecular L a b\nw 15 100 0 0\nw 45 100 0 0\nw 110 100 0 0\n' \
+	>"$tmp/white.txt"
 flopfit -f lngamma "$tmp/white.txt" >"$tmp/white.tsv" || fail "white diffuser"
 near "$(col "$tmp/white.tsv" w lngamma cmax)" 1 1e-6 "white C_max"
 near "$(col "$tmp/white.tsv" w lngamma flop_index)" 0 0 "white flop index"
@@ -112,7 +114,8 @@ near "$(col "$tmp/white.tsv" w lngamma flop_index)" 0 0 "white flop index"
 [ "$(col "$tmp/white.tsv" w lngamma holdouts)" = 0 ] || fail "no hold-out left"
 [ "$(col "$tmp/white.tsv" w lngamma dE00_mean)" = - ] || fail "no mean without hold-outs"
 # out of the sRGB gamut: clamped everywhere
-printf 'g 15 60 -100 60\ng 45 60 -100 60\ng 110 60 -100 60\n' >"$tmp/green.txt"
+printf 'sample aspecular L a b\ng 15 60 -100 60\ng 45 60 -100 60\ng 110 60 -100 60\n' \
+	>"$tmp/green.txt"
 flopfit -f quad "$tmp/green.txt" >"$tmp/green.tsv" || fail "green"
 near "$(col "$tmp/green.tsv" g quad clamped)" 1 0 "green clamped fraction"
 awk -v m="$(col "$tmp/green.tsv" g quad rgb_min)" 'BEGIN { exit !(m < 0) }' ||
@@ -142,7 +145,8 @@ flopfit -H -C mirror "$tmp/w100.csv" | grep -q 'albedo at most 0.9990 at 89 degr
 
 # ---- layouts agree: wide and long, stdin, labels ------------------------------
 head -n 8 "$paints" >"$tmp/long.csv"      # comment, header, silver's 6 rows
-awk -F , 'NR > 2 { printf "%s %s %s %s %s\n", $1, "45as" $3, $4, $5, $6 }' \
+awk -F , 'NR == 2 { print "sample geometry L* a* b*" }
+	NR > 2 { printf "%s %s %s %s %s\n", $1, "45as" $3, $4, $5, $6 }' \
 	"$tmp/long.csv" >"$tmp/label.txt"
 awk -F , 'NR > 2 { h = h "," "L_45as" $3 ",a_45as" $3 ",b_45as" $3;
 	v = v "," $4 "," $5 "," $6 } END { print "sample" h; print $1 v }' \
@@ -161,13 +165,13 @@ flopfit -H -s pearl-paint "$paints" >"$tmp/h.txt" || fail "-H"
 grep -q '^pearl-paint (' "$tmp/h.txt" || fail "-H sample line"
 grep -q 'hold-out dE00 (leave one out): 25: ' "$tmp/h.txt" || fail "-H hold-out line"
 # out-of-plane columns: refused, or skipped with -z and a warning
-printf 'x,45as15,1,2,3\nx,45as25az90,4,5,6\nx,45as45,7,8,9\nx,45as110,10,11,12\n' \
+printf 's,geom,L,a,b\nx,45as15,1,2,3\nx,45as25az90,4,5,6\nx,45as45,7,8,9\nx,45as110,10,11,12\n' \
 	>"$tmp/az.csv"
 flopfit -z "$tmp/az.csv" >"$tmp/az.tsv" 2>"$tmp/az.err" || fail "-z"
-grep -q "az.csv:2: warning: skipped 1 out-of-plane geometry ('45as25az90' first)" \
+grep -q "az.csv:3: warning: skipped 1 out-of-plane geometry ('45as25az90' first)" \
 	"$tmp/az.err" || fail "-z warning: $(cat "$tmp/az.err")"
 # 15 degree illumination is fitted the same way
-printf 'r 15as-45 40 30 20\nr 15as15 41 31 21\nr 15as45 42 32 22\nr 15as80 43 33 23\n' \
+printf 'sample geometry L a b\nr 15as-45 40 30 20\nr 15as15 41 31 21\nr 15as45 42 32 22\nr 15as80 43 33 23\n' \
 	>"$tmp/i15.txt"
 [ "$(flopfit -f quad -a 15,45,80 "$tmp/i15.txt" | awk -F '\t' 'NR == 2 { print $3 }')" \
 	= 15 ] || fail "15 degree illumination"
@@ -282,10 +286,10 @@ badopt "-M: 17 samples, one material name" -M one
 badopt "exclude each other" -curve 5
 absent "a temporary file was left" "$tmp"/x.rad*
 # bad input with -o: the file:line message, and no material file
-printf 'p,45,15,90,1,2\np,45,45,5O,3,4\np,45,110,20,5,6\n' >"$tmp/badnum.csv"
+printf 'p,illum,as,L,a,b\np,45,15,90,1,2\np,45,45,5O,3,4\np,45,110,20,5,6\n' >"$tmp/badnum.csv"
 (cd "$tmp" && flopfit -C mirror -o bad.rad badnum.csv >/dev/null 2>"$tmp/err")
 [ $? -eq 1 ] || fail "bad input with -o: exit status"
-grep -qF "flopfit: badnum.csv:2: L*: '5O' is not a number" "$tmp/err" ||
+grep -qF "flopfit: badnum.csv:3: L*: '5O' is not a number" "$tmp/err" ||
 	fail "bad input with -o: message '$(cat "$tmp/err")'"
 absent "bad input with -o wrote a file" "$tmp"/bad.rad*
 if [ -d /proc/self ] && [ "$(id -u)" -ne 0 ]; then
@@ -306,31 +310,29 @@ bad() {  # name, expected message, content (printf format)
 	grep -qF -- "flopfit: $name:$msg" "$tmp/err" ||
 		fail "$name: message '$(cat "$tmp/err")', expected '$name:$msg'"
 }
-bad few.csv "1: sample 'p' has 2 aspecular angles, at least 3 are needed" \
-	'p,45,15,90,1,2\np,45,45,50,3,4\n'
-bad dup.csv "3: duplicate aspecular angle 45 for sample 'p' (also at line 2)" \
-	'p,45,15,90,1,2\np,45,45,50,3,4\np,45,45,20,5,6\n'
-bad num.csv "2: L*: '5O' is not a number" \
-	'p,45,15,90,1,2\np,45,45,5O,3,4\np,45,110,20,5,6\n'
-bad geom.txt "2: unknown geometry label '45xs45'" \
-	'p 45as15 90 1 2\np 45xs45 50 3 4\np 45as110 20 5 6\n'
-bad col.csv "1: unknown geometry label '45asfoo' in column '45asfoo_L'" \
+H='sample,illum,aspecular,L,a,b\n'
+bad few.csv "2: sample 'p' has 2 aspecular angles at 45 degree illumination, at least 3 are needed" \
+	"${H}p,45,15,90,1,2\np,45,45,50,3,4\n"
+bad dup.csv "4: duplicate aspecular angle 45 for sample 'p' at 45 degree illumination (also at line 3)" \
+	"${H}p,45,15,90,1,2\np,45,45,50,3,4\np,45,45,20,5,6\n"
+bad num.csv "3: L*: '5O' is not a number" \
+	"${H}p,45,15,90,1,2\np,45,45,5O,3,4\np,45,110,20,5,6\n"
+bad geom.txt "3: unknown geometry label '45xs45'" \
+	'p geom L a b\np 45as15 90 1 2\np 45xs45 50 3 4\np 45as110 20 5 6\n'
+bad col.csv "1: column '45asfoo_L': cannot interpret it (unknown quantity 'asfoo l')" \
 	'sample,45as15_L,45as15_a,45as15_b,45asfoo_L\n'
 bad empty.csv "1: no readings" ''
-bad mixed.csv "3: mixed illumination within sample 'p': 15 here, 45 at line 1" \
-	'p,45,15,90,1,2\np,45,45,50,3,4\np,15,75,20,5,6\n'
-bad mixedwide.csv "1: mixed illumination within one sample" \
-	'sample,45as15_L,45as15_a,45as15_b,15as45_L,15as45_a,15as45_b\n'
-bad az.txt "2: out-of-plane geometry '45as25az90' is not supported" \
-	'p 45as15 1 2 3\np 45as25az90 4 5 6\n'
-bad fields.csv "2: expected 6 fields, found 5" 'p,45,15,90,1,2\np,45,45,50,3\n'
-printf 'p,45,15,90,1,2\np,45,45,50,3,4\np,45,75,20,5,6\n' >"$tmp/noangle.csv"
+bad az.txt "3: out-of-plane geometry '45as25az90' is not supported" \
+	'p geom L a b\np 45as15 1 2 3\np 45as25az90 4 5 6\n'
+bad fields.csv "3: expected 6 fields, found 7" "${H}p,45,15,90,1,2\np,45,45,50,3,4,5\n"
+printf "${H}p,45,15,90,1,2\np,45,45,50,3,4\np,45,75,20,5,6\n" >"$tmp/noangle.csv"
 flopfit "$tmp/noangle.csv" >/dev/null || fail "no 110 reading: the default fits"
 (cd "$tmp" && flopfit -a 15,45,110 noangle.csv >"$tmp/out" 2>"$tmp/err")
-[ $? -eq 1 ] && [ ! -s "$tmp/out" ] && grep -qF "flopfit: noangle.csv:1: sample 'p' has no reading at aspecular angle 110" \
+[ $? -eq 1 ] && [ ! -s "$tmp/out" ] && grep -qF "flopfit: noangle.csv:2: sample 'p' has no reading at aspecular angle 110" \
 	"$tmp/err" || fail "-a 15,45,110 without a 110 reading: '$(cat "$tmp/err")'"
-bad horizon.csv "1: aspecular angle 140 puts the detector below the horizon" \
-	'p,45,140,90,1,2\n'
+bad horizon.csv "2: aspecular angle 140 puts the detector below the horizon" \
+	"${H}p,45,140,90,1,2\n"
+bad headerless.csv "1: readings without a header line" 'p,45,15,90,1,2\n'
 # usage errors and system errors
 flopfit -f cubic "$paints" >/dev/null 2>"$tmp/err"
 [ $? -eq 1 ] && grep -q "unknown interpolant 'cubic'" "$tmp/err" || fail "-f cubic"

@@ -1,8 +1,9 @@
 /*
- * Tests of the goniochromatic-colour module (flop_): the multi-angle reader,
- * the interpolants against closed forms, hold-out errors against numbers
- * computed elsewhere for the shipped paint data, the flop index, and the
- * base-coat BRDF against geometry and the perfect diffuser.
+ * Tests of the goniochromatic-colour module (flop_; the reader is tested
+ * in test_flop_read.c): the interpolants against closed forms, hold-out
+ * errors against numbers computed elsewhere for the shipped paint data,
+ * the flop index, and the base-coat BRDF against geometry and the perfect
+ * diffuser.
  */
 #include "testutil.h"
 
@@ -23,9 +24,6 @@ read_text(const char *text, int flags, flop_set *set, err_rec *e)
 	FILE *fp = fmemopen((void *)(size_t)text, strlen(text), "r");
 	int rc;
 
-	/* fmemopen of an empty buffer may fail: use /dev/null instead */
-	if (fp == NULL)
-		fp = fopen("/dev/null", "r");
 	assert_non_null(fp);
 	rc = flop_read(fp, "t.csv", flags, set, e);
 	fclose(fp);
@@ -47,233 +45,6 @@ read_paints(flop_set *set)
 		fail_msg("%s:%ld: %s", e.file, e.line, e.msg);
 	fclose(fp);
 	assert_int_equal(set->n, 17);
-}
-
-/* ---- reader ------------------------------------------------------------------- */
-
-static void
-test_geometry_labels(void **state)
-{
-	static const struct {
-		const char *label;
-		int ok;
-		double illum, aspec, az;
-	} cases[] = {
-		{ "45as15", 1, 45, 15, 0 }, { "45as-15", 1, 45, -15, 0 },
-		{ "45asMinus15", 1, 45, -15, 0 }, { "45ASMINUS15", 1, 45, -15, 0 },
-		{ "15as80", 1, 15, 80, 0 }, { "45as+25", 1, 45, 25, 0 },
-		{ "45as15.5", 1, 45, 15.5, 0 }, { "45as25az90", 1, 45, 25, 90 },
-		{ "45as25AZ0", 1, 45, 25, 0 },
-		{ "45as", 0, 0, 0, 0 }, { "as15", 0, 0, 0, 0 }, { "45bs15", 0, 0, 0, 0 },
-		{ "45as15x", 0, 0, 0, 0 }, { "45as15az", 0, 0, 0, 0 },
-		{ "45as--15", 0, 0, 0, 0 }, { "45 as15", 0, 0, 0, 0 }, { "", 0, 0, 0, 0 },
-		{ "45as15.", 0, 0, 0, 0 },
-	};
-	size_t i;
-
-	(void)state;
-	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-		double il = -1, as = -1, az = -1;
-		int rc = flop_geometry(cases[i].label, &il, &as, &az);
-
-		if (cases[i].ok) {
-			assert_int_equal(rc, ERR_OK);
-			assert_close(il, cases[i].illum, 0, 0);
-			assert_close(as, cases[i].aspec, 0, 0);
-			assert_close(az, cases[i].az, 0, 0);
-		} else if (rc != ERR_INPUT)
-			fail_msg("label '%s' accepted", cases[i].label);
-	}
-}
-
-/* Every layout of the same three readings of sample "p" (and "q"). */
-static void
-test_read_layouts(void **state)
-{
-	static const char *const texts[] = {
-		/* long CSV with header and comments */
-		"# paints\nsample,illum,aspecular,L,a,b\n"
-		"p,45,15,90,1,2\np,45,45,50,3,4  # face\np,45,110,20,5,6\n",
-		/* headerless, blank separated, any order, CRLF */
-		"p 45 110 20 5 6\r\np\t45\t15\t90 1 2\r\n\r\np 45 45 50 3 4\r\n",
-		/* geometry labels in a long table */
-		"p,45as15,90,1,2\np,45as45,50,3,4\np,45AS110,20,5,6\n",
-		/* aspecular only: 45 degree illumination */
-		"p 15 90 1 2\np 45 50 3 4\np 110 20 5 6\n",
-		/* named columns in another order */
-		"L*,a*,b*,gamma,name\n90,1,2,15,p\n50,3,4,45,p\n20,5,6,110,p\n",
-		/* wide, geometry first */
-		"sample,45as15_L,45as15_a,45as15_b,45as45_L,45as45_a,45as45_b,"
-		"45as110_L,45as110_a,45as110_b\np,90,1,2,50,3,4,20,5,6\n",
-		/* wide, channel first, star and case, ignored C and h, columns
-		 * in any order, quoted name, byte-order mark */
-		"\xef\xbb\xbfname,L*_45as45,a*_45as45,b*_45as45,C_45as45,h_45as45,"
-		"l.45as15,A.45AS15,b.45as15,L:45as110,a:45as110,b:45as110\n"
-		"\"p\",50,3,4,5,53.1,90,1,2,20,5,6\n",
-	};
-	size_t i;
-
-	(void)state;
-	for (i = 0; i < sizeof texts / sizeof texts[0]; i++) {
-		flop_set set;
-		err_rec e;
-		const flop_sample *s;
-
-		flop_set_init(&set);
-		err_clear(&e);
-		if (read_text(texts[i], 0, &set, &e) != ERR_OK)
-			fail_msg("layout %zu: %s:%ld: %s", i, e.file, e.line, e.msg);
-		assert_int_equal(set.n, 1);
-		s = &set.s[0];
-		assert_string_equal(s->name, "p");
-		assert_string_equal(s->file, "t.csv");
-		assert_close(s->illumination, 45, 0, 0);
-		assert_int_equal(s->n, 3);
-		/* sorted by angle */
-		assert_close(s->r[0].aspecular, 15, 0, 0);
-		assert_close(s->r[1].aspecular, 45, 0, 0);
-		assert_close(s->r[2].aspecular, 110, 0, 0);
-		assert_close(s->r[0].lab[0], 90, 0, 0);
-		assert_close(s->r[1].lab[1], 3, 0, 0);
-		assert_close(s->r[2].lab[2], 6, 0, 0);
-		flop_set_free(&set);
-	}
-}
-
-static void
-test_read_other_illumination(void **state)
-{
-	const char *text = "s,15as-45_L,15as-45_a,15as-45_b,15as15_L,15as15_a,"
-		"15as15_b,15as45_L,15as45_a,15as45_b,15as80_L,15as80_a,15as80_b\n"
-		"red,40,30,20,41,31,21,42,32,22,43,33,23\n";
-	flop_set set;
-	err_rec e;
-
-	(void)state;
-	flop_set_init(&set);
-	assert_int_equal(read_text(text, 0, &set, &e), ERR_OK);
-	assert_int_equal(set.n, 1);
-	assert_close(set.s[0].illumination, 15, 0, 0);
-	assert_int_equal(set.s[0].n, 4);
-	assert_close(set.s[0].r[0].aspecular, -45, 0, 0);
-	assert_close(set.s[0].r[3].lab[0], 43, 0, 0);
-	flop_set_free(&set);
-}
-
-static void
-test_read_out_of_plane_skipped(void **state)
-{
-	const char *wide = "s,45as15_L,45as15_a,45as15_b,45as25az90_L,45as25az90_a,"
-		"45as25az90_b,45as45_L,45as45_a,45as45_b,45as110_L,45as110_a,45as110_b\n"
-		"x,1,2,3,4,5,6,7,8,9,10,11,12\n";
-	const char *lng = "x,45as15,1,2,3\nx,45as25az90,4,5,6\nx,45as45,7,8,9\n"
-		"x,45as110,10,11,12\n";
-	flop_set set;
-	err_rec e;
-
-	(void)state;
-	flop_set_init(&set);
-	assert_int_equal(read_text(wide, FLOP_READ_SKIP_OUT_OF_PLANE, &set, &e), ERR_OK);
-	assert_int_equal(set.s[0].n, 3);
-	assert_int_equal(set.skipped, 3);     /* three columns */
-	assert_string_equal(set.skipped_label, "45as25az90");
-	assert_int_equal(set.skipped_line, 1);
-	assert_close(set.s[0].r[1].lab[0], 7, 0, 0);
-	flop_set_free(&set);
-	assert_int_equal(read_text(lng, FLOP_READ_SKIP_OUT_OF_PLANE, &set, &e), ERR_OK);
-	assert_int_equal(set.s[0].n, 3);
-	assert_int_equal(set.skipped, 1);
-	assert_int_equal(set.skipped_line, 2);
-	flop_set_free(&set);
-}
-
-/* Bad input: message and line; the set is left unchanged. */
-static void
-test_read_errors(void **state)
-{
-	static const struct {
-		const char *text;
-		long line;
-		const char *msg;
-	} cases[] = {
-		{ "", 1, "no readings" },
-		{ "# only a comment\n\n", 2, "no readings" },
-		{ "sample,illum,aspecular,L,a,b\n", 1, "no readings after the header" },
-		{ "p,45,15,90,1,2\np,45,45,50,3,4\n", 1,
-			"sample 'p' has 2 aspecular angles, at least 3" },
-		{ "p,45,15,90,1,2\np,45,45,50,3,4\np,45,15,20,5,6\n", 3,
-			"duplicate aspecular angle 15 for sample 'p' (also at line 1)" },
-		{ "p,45,15,90,1,2\np,45,45,5O,3,4\np,45,110,20,5,6\n", 2,
-			"L*: '5O' is not a number" },
-		{ "p,45,15,90,1,2\np,45,45,50,,4\n", 2, "a*: missing number" },
-		{ "p,45,15,90,1,2\np,45,4x5,50,3,4\n", 2, "aspecular angle: '4x5'" },
-		{ "p,45,15,90,1,2\np,15,45,50,3,4\n", 2,
-			"mixed illumination within sample 'p': 15 here, 45 at line 1" },
-		{ "p,45as15,90,1,2\np,45xs45,50,3,4\n", 2,
-			"unknown geometry label '45xs45'" },
-		{ "s,45as15_L,45as15_a,45as15_b,45qq45_L\n", 1,
-			"unknown geometry label '45qq45' in column '45qq45_L'" },
-		{ "s,45as15_L,45as15_a,45as15_b,color\n", 1, "unknown column 'color'" },
-		{ "s,45as15_L,45as15_a,45as15_b,15as45_L,15as45_a,15as45_b\n", 1,
-			"mixed illumination within one sample" },
-		{ "s,45as15_L,45as15_a,45as15_b,45as25az90_L\n", 1,
-			"out-of-plane geometry '45as25az90' is not supported" },
-		{ "p,45as15,90,1,2\np,45as25az90,50,3,4\n", 2,
-			"out-of-plane geometry '45as25az90' is not supported" },
-		{ "s,45as15_L,45as15_a\n", 1, "geometry 45as15 has no b* column" },
-		{ "s,45as15_L,45as15_a,45as15_L\n", 1, "duplicate column '45as15_L'" },
-		{ "s,45as15_L,45as15_a,45as15_b\nx,1,2\n", 2, "expected 4 fields, found 3" },
-		{ "s,45as15_L,45as15_a,45as15_b\nx,1,2,z\n", 2, "45as15: b*: 'z'" },
-		{ "p,45,15,90\n", 1, "expected 6 fields" },
-		{ "p,45,15,90,1,2\np,45,15,90,1\n", 2, "expected 6 fields, found 5" },
-		{ "p,45,140,90,1,2\n", 1, "aspecular angle 140 puts the detector below" },
-		{ "p,95,15,90,1,2\n", 1, "illumination angle 95 is out of range" },
-		{ "p,45,15,-3,1,2\n", 1, "L*: -3 is out of range" },
-		{ "\"p,45,15,90,1,2\n", 1, "unterminated quote" },
-		{ ",45,15,90,1,2\n", 1, "empty sample name" },
-		{ "L,a,b,gamma\n", 1, "no sample column" },
-		{ "sample,L,a,b\n", 1, "no aspecular (or geometry) column" },
-		{ "sample,gamma,a,b\n", 1, "no L* column" },
-	};
-	size_t i;
-
-	(void)state;
-	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-		flop_set set;
-		err_rec e;
-		int rc;
-
-		flop_set_init(&set);
-		err_clear(&e);
-		rc = read_text(cases[i].text, 0, &set, &e);
-		if (rc != ERR_INPUT || e.line != cases[i].line ||
-		    strcmp(e.file, "t.csv") != 0 || strstr(e.msg, cases[i].msg) == NULL)
-			fail_msg("case %zu: rc %d, %s:%ld: '%s', expected line %ld '%s'",
-				i, rc, e.file, e.line, e.msg, cases[i].line, cases[i].msg);
-		assert_int_equal(set.n, 0);
-		flop_set_free(&set);
-	}
-}
-
-/* A failing second file leaves the samples of the first. */
-static void
-test_read_appends(void **state)
-{
-	flop_set set;
-	err_rec e;
-
-	(void)state;
-	flop_set_init(&set);
-	assert_int_equal(read_text("p 15 1 0 0\np 45 2 0 0\np 110 3 0 0\n", 0,
-		&set, &e), ERR_OK);
-	assert_int_equal(read_text("q 15 1 0 0\nq 45 2 0 0\n", 0, &set, &e),
-		ERR_INPUT);
-	assert_int_equal(set.n, 1);
-	/* the same name in another file is another sample */
-	assert_int_equal(read_text("p 15 1 0 0\np 45 2 0 0\np 75 3 0 0\n", 0,
-		&set, &e), ERR_OK);
-	assert_int_equal(set.n, 2);
-	flop_set_free(&set);
 }
 
 /* ---- interpolants ------------------------------------------------------------- */
@@ -935,7 +706,8 @@ test_default_exact_on_paints(void **state)
 static void
 test_default_fifteen_degree_set(void **state)
 {
-	const char *text = "s,15,-45,120,1,2\ns,15,-30,110,1,2\ns,15,-15,100,1,2\n"
+	const char *text = "sample,illum,aspecular,L,a,b\n"
+		"s,15,-45,120,1,2\ns,15,-30,110,1,2\ns,15,-15,100,1,2\n"
 		"s,15,15,80,1,2\ns,15,45,40,1,3\ns,15,80,20,1,4\n";
 	flop_set set;
 	flop_curve c;
@@ -1126,12 +898,6 @@ int
 main(void)
 {
 	const struct CMUnitTest tests[] = {
-		cmocka_unit_test(test_geometry_labels),
-		cmocka_unit_test(test_read_layouts),
-		cmocka_unit_test(test_read_other_illumination),
-		cmocka_unit_test(test_read_out_of_plane_skipped),
-		cmocka_unit_test(test_read_errors),
-		cmocka_unit_test(test_read_appends),
 		cmocka_unit_test(test_polyfit_exact),
 		cmocka_unit_test(test_polyfit_least_squares),
 		cmocka_unit_test(test_fit_exact_and_hold),
