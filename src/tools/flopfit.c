@@ -29,6 +29,10 @@ struct options {
 	double angles[FLOP_MAX_ANGLES];
 	int nangles;            /* 0: every positive angle */
 	const char *white, *primaries;
+	int white_given;        /* -w */
+	const char *columns;    /* -columns: names of a headerless table */
+	double illums[FLOP_MAX_ANGLES];     /* -illum: only these */
+	int nillums;
 	enum flop_norm norm;
 	enum flop_clamp clamp;
 	const char *include[MAX_PATTERNS], *exclude[MAX_PATTERNS];
@@ -72,6 +76,7 @@ usage(FILE *fp)
 	fprintf(fp,
 "usage: %s [-f pchip,quad,lngamma|all] [-a angles|all] [-w white] [-p primaries]\n"
 "       [-n white|peak] [-c hold|none] [-s pattern] [-x pattern] [-z]\n"
+"       [-illum angles] [-columns names]\n"
 "       [-C mirror | -r alpha | -g20|-g60|-g85 gloss] [-i ior] [-t sum|through|bare]\n"
 "       [-H | -m | -curve step | -polar theta | -o file.rad [-M name]] [file ...]\n"
 "  -f  interpolants: monotone cubic in ln gamma (pchip), the paper's quadratic\n"
@@ -79,13 +84,18 @@ usage(FILE *fp)
 "      all (default pchip,quad for reports, pchip for tables and materials)\n"
 "  -a  fit angles, comma-separated, or all (default: every positive angle,\n"
 "      hold-out by leaving one out)\n"
-"  -w  CIELAB white: %s (default d65/2)\n"
+"  -w  CIELAB white: %s (default: the white of the\n"
+"      column headers, e.g. L* (D65/10), else d65/2)\n"
 "  -p  RGB primaries: srgb, radiance (default srgb)\n"
 "  -n  base-coat normalisation: white (the paper's, default) or peak\n"
 "  -c  beyond a stationary point: hold or none (default hold)\n"
 "  -s  only samples matching the pattern (repeatable)\n"
 "  -x  leave out samples matching the pattern (repeatable)\n"
 "  -z  skip out-of-plane geometries (e.g. 45as25az90) with a warning\n"
+"  -illum  only samples at these illumination angles (comma-separated,\n"
+"      repeatable)\n"
+"  -columns  the columns of a table without a header, comma-separated\n"
+"      (e.g. sample,geometry,L,a,b or name,illum,aspec,L,C,h)\n"
 "  -H  human-readable output instead of tab-separated\n"
 "  -m  mean hold-out errors per interpolant and angle only\n"
 "  -C mirror  clear coat with a smooth (Fresnel mirror) first surface\n"
@@ -167,9 +177,19 @@ parse_options(int argc, char **argv, struct options *o, int *first_file)
 			o->skip_out_of_plane = 1;
 		} else if (((strchr("fawpncsxoMCrit", a[1]) != NULL && a[2] == '\0')
 		    || strcmp(a, "-curve") == 0 || strcmp(a, "-polar") == 0 ||
+		    strcmp(a, "-illum") == 0 || strcmp(a, "-columns") == 0 ||
 		    is_gloss_option(a)) &&
 		    (v = tool_next(prog, argc, argv, &i)) == NULL) {
 			return 1;
+		} else if (strcmp(a, "-illum") == 0) {
+			int n;
+
+			if (parse_real_list(v, "-illum", 0, 90, o->illums + o->nillums,
+			    FLOP_MAX_ANGLES - o->nillums, &n, &e) != ERR_OK)
+				return tool_fail(prog, &e);
+			o->nillums += n;
+		} else if (strcmp(a, "-columns") == 0) {
+			o->columns = v;
 		} else if (strcmp(a, "-curve") == 0) {
 			if (parse_real(v, "-curve", 1e-3, 90, &o->curve_step, &e) != ERR_OK)
 				return tool_fail(prog, &e);
@@ -246,6 +266,7 @@ parse_options(int argc, char **argv, struct options *o, int *first_file)
 				return tool_fail(prog, &e);
 			}
 			o->white = v;
+			o->white_given = 1;
 		} else if (strcmp(a, "-p") == 0) {
 			const lab_primaries *p;
 
@@ -314,23 +335,29 @@ static int
 read_input(const char *path, const struct options *o, flop_set *set)
 {
 	int flags = o->skip_out_of_plane ? FLOP_READ_SKIP_OUT_OF_PLANE : 0;
-	int skipped = set->skipped, rc;
+	int skipped = set->skipped, notes = set->nnotes, rc;
 	err_rec e;
 	FILE *fp;
 
 	err_clear(&e);
 	if (strcmp(path, "-") == 0) {
-		rc = flop_read(stdin, "<stdin>", flags, set, &e);
+		rc = flop_read_columns(stdin, "<stdin>", flags, o->columns, set, &e);
 	} else {
 		if ((fp = fopen(path, "r")) == NULL) {
 			err_set_errno(&e, "cannot open", path);
 			return tool_fail(prog, &e);
 		}
-		rc = flop_read(fp, path, flags, set, &e);
+		rc = flop_read_columns(fp, path, flags, o->columns, set, &e);
 		fclose(fp);
 	}
-	if (rc != ERR_OK)
+	if (rc != ERR_OK) {
+		if (o->columns == NULL && strstr(e.msg, "without a header") != NULL)
+			snprintf(e.msg + strlen(e.msg), sizeof e.msg - strlen(e.msg),
+				" (-columns names them)");
 		return tool_fail(prog, &e);
+	}
+	for (; notes < set->nnotes; notes++)
+		fprintf(stderr, "%s: %s\n", prog, set->notes[notes]);
 	if (set->skipped > skipped)
 		fprintf(stderr, "%s: %s:%ld: warning: skipped %d out-of-plane "
 			"geometr%s ('%s' first)\n", prog, set->skipped_file,
@@ -340,16 +367,61 @@ read_input(const char *path, const struct options *o, flop_set *set)
 	return 0;
 }
 
+/* -s, -x match the sample name ("Panel @15") or the panel's; -illum its
+ * illumination */
 static int
-selected(const struct options *o, const char *name)
+selected(const struct options *o, const flop_sample *s)
 {
 	int i, in = o->ninclude == 0;
 
 	for (i = 0; i < o->ninclude && !in; i++)
-		in = fnmatch(o->include[i], name, 0) == 0;
+		in = fnmatch(o->include[i], s->name, 0) == 0 ||
+			fnmatch(o->include[i], s->panel, 0) == 0;
 	for (i = 0; i < o->nexclude && in; i++)
-		in = fnmatch(o->exclude[i], name, 0) != 0;
+		in = fnmatch(o->exclude[i], s->name, 0) != 0 &&
+			fnmatch(o->exclude[i], s->panel, 0) != 0;
+	if (in && o->nillums > 0) {
+		for (i = 0; i < o->nillums &&
+		    fabs(o->illums[i] - s->illumination) > 1e-9; i++)
+			;
+		in = i < o->nillums;
+	}
 	return in;
+}
+
+/*
+ * The CIELAB white: -w, else the one the column headers name, said on
+ * stderr; a -w that contradicts them is warned about.
+ */
+static int
+choose_white(struct options *o, const flop_set *set)
+{
+	double a[3], b[3];
+	err_rec e;
+
+	err_clear(&e);
+	if (set->white[0] == '\0')
+		return 0;
+	if (o->white_given) {
+		if (lab_white_lookup(set->white, a, &e) != ERR_OK ||
+		    lab_white_lookup(o->white, b, &e) != ERR_OK ||
+		    a[0] != b[0] || a[2] != b[2])
+			fprintf(stderr, "%s: %s:%ld: warning: the column headers are "
+				"for white %s, -w says %s\n", prog, set->white_file,
+				set->white_line, set->white, o->white);
+		return 0;
+	}
+	if (lab_white_lookup(set->white, a, &e) != ERR_OK) {
+		fprintf(stderr, "%s: %s:%ld: the column headers' white %s is not "
+			"known (known: %s): give -w\n", prog, set->white_file,
+			set->white_line, set->white, lab_white_names());
+		return 1;
+	}
+	o->white = set->white;
+	fprintf(stderr, "%s: %s:%ld: CIELAB white %s, from the column headers "
+		"(-w overrides)\n", prog, set->white_file, set->white_line,
+		set->white);
+	return 0;
 }
 
 static int
@@ -783,13 +855,15 @@ main(int argc, char **argv)
 	if ((rc = parse_options(argc, argv, &o, &first)) != 0)
 		return rc < 0 ? tool_close_stdout(prog) : rc;
 	err_clear(&e);
-	if (lab_space_init(&sp, o.white, o.primaries, &e) != ERR_OK)
-		return tool_fail(prog, &e);
 	flop_set_init(&set);
 	if (first == argc)
 		rc = read_input("-", &o, &set);
 	for (i = first; i < argc && rc == 0; i++)
 		rc = read_input(argv[i], &o, &set);
+	if (rc == 0)
+		rc = choose_white(&o, &set);
+	if (rc == 0 && lab_space_init(&sp, o.white, o.primaries, &e) != ERR_OK)
+		rc = tool_fail(prog, &e);
 	if (rc != 0) {
 		flop_set_free(&set);
 		return rc;
@@ -798,13 +872,14 @@ main(int argc, char **argv)
 	chosen = set;
 	chosen.n = 0;
 	for (i = 0; i < set.n; i++)
-		if (selected(&o, set.s[i].name)) {
+		if (selected(&o, &set.s[i])) {
 			if (chosen.n != i)
 				chosen.s[chosen.n] = set.s[i];
 			chosen.n++;
 		}
 	if (chosen.n == 0) {
-		fprintf(stderr, "%s: no sample matches the -s/-x patterns\n", prog);
+		fprintf(stderr, "%s: no sample matches the -s/-x patterns and "
+			"-illum angles\n", prog);
 		flop_set_free(&set);
 		return 1;
 	}
@@ -815,8 +890,8 @@ main(int argc, char **argv)
 		return 2;
 	}
 	if (o.output != NULL && o.mat_name != NULL && chosen.n > 1) {
-		fprintf(stderr, "%s: -M: %d samples, one material name\n", prog,
-			chosen.n);
+		fprintf(stderr, "%s: -M: %d samples, one material name (choose "
+			"one with -s or -illum)\n", prog, chosen.n);
 		rc = 1;
 	}
 	if (rc == 0 && o.coat)

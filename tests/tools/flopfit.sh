@@ -56,7 +56,9 @@ near "$(awk -F '\t' '$1 == "quad" && $2 == "all" { print $4 }' "$tmp/md.tsv")" \
 
 # ---- the full table ----------------------------------------------------------
 flopfit "$paints" >"$tmp/all.tsv" 2>"$tmp/err" || fail "flopfit on the paints"
-[ -s "$tmp/err" ] && fail "unexpected stderr: $(cat "$tmp/err")"
+# stderr: one note, on the -15 readings the fits leave out
+[ "$(cat "$tmp/err")" = "flopfit: $paints:2: 17 readings at negative aspecular angles (-15) kept for tables, not fitted: the BRDF sees only the unsigned aspect angle" ] ||
+	fail "unexpected stderr: $(cat "$tmp/err")"
 [ "$(head -n 1 "$tmp/all.tsv" | cut -f 1,4)" = "$(printf 'sample\tfit')" ] ||
 	fail "header line"
 [ "$(wc -l <"$tmp/all.tsv")" -eq 35 ] || fail "17 paints x 2 fits + header"
