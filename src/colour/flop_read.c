@@ -269,11 +269,12 @@ classify(struct header *h)
 			h->c[j + 1].ignored = h->c[j + 2].ignored = FLOP_IGN_RGB;
 }
 
-/* Recognised columns of a line that would be a header; 0 when it is not
- * one: it needs a channel (or spectral columns, to be refused with a
- * reason), two recognised names and at least half its names recognised. */
+/* Recognised columns of a line that would be a header (and *unread, the
+ * names not recognised); 0 when it is not one: it needs a channel (or
+ * spectral columns, to be refused with a reason), two recognised names and
+ * at least half its names recognised. */
 static int
-header_score(struct header *h)
+header_score(struct header *h, int *unread)
 {
 	int j, known = 0, named = 0, colour = 0;
 
@@ -287,6 +288,7 @@ header_score(struct header *h)
 		    FLOP_COL_IGNORED && h->c[j].ignored == FLOP_IGN_SPECTRAL))
 			colour = 1;
 	}
+	*unread = named - known;
 	return colour && known >= 2 && 2 * known >= named ? known : 0;
 }
 
@@ -823,12 +825,12 @@ static int
 before_header(struct reader *rd, const char *text, struct header *h,
 	char *buf, size_t size, int *kind)
 {
-	int d, best = -1, best_score = 0, numeric = 0, j;
+	int d, best = -1, best_score = 0, best_unread = 0, numeric = 0, j;
 
 	*kind = 0;
 	for (d = 0; d < (int)sizeof flop_text_delimiters; d++) {
 		char delim = flop_text_delimiters[d];
-		int score, nnum = 0;
+		int score, unread, nnum = 0;
 
 		if (rd->delim_fixed && delim != rd->delim)
 			continue;
@@ -838,8 +840,13 @@ before_header(struct reader *rd, const char *text, struct header *h,
 			nnum += looks_numeric(h->f[j], delim);
 		if (nnum >= 2 && 2 * nnum >= h->n)
 			numeric = 1;
-		if ((score = header_score(h)) > best_score) {
+		/* the split that leaves fewest names unread, then reads most
+		 * ("Sample name<TAB>L* (D65/10)" split at blanks reads more) */
+		if ((score = header_score(h, &unread)) > 0 && (best < 0 ||
+		    unread < best_unread || (unread == best_unread &&
+		    score > best_score))) {
 			best_score = score;
+			best_unread = unread;
 			best = d;
 		}
 	}
@@ -932,41 +939,6 @@ flop_set_free(flop_set *set)
 	flop_set_init(set);
 }
 
-/* What flop_read may change in a set besides its samples and notes. */
-struct set_state {
-	int skipped;
-	char skipped_label[sizeof ((flop_set *)0)->skipped_label];
-	char skipped_file[sizeof ((flop_set *)0)->skipped_file];
-	long skipped_line;
-	char white[sizeof ((flop_set *)0)->white];
-	char white_file[sizeof ((flop_set *)0)->white_file];
-	long white_line;
-};
-
-static void
-save_state(const flop_set *set, struct set_state *st)
-{
-	st->skipped = set->skipped;
-	memcpy(st->skipped_label, set->skipped_label, sizeof st->skipped_label);
-	memcpy(st->skipped_file, set->skipped_file, sizeof st->skipped_file);
-	st->skipped_line = set->skipped_line;
-	memcpy(st->white, set->white, sizeof st->white);
-	memcpy(st->white_file, set->white_file, sizeof st->white_file);
-	st->white_line = set->white_line;
-}
-
-static void
-restore_state(flop_set *set, const struct set_state *st)
-{
-	set->skipped = st->skipped;
-	memcpy(set->skipped_label, st->skipped_label, sizeof st->skipped_label);
-	memcpy(set->skipped_file, st->skipped_file, sizeof st->skipped_file);
-	set->skipped_line = st->skipped_line;
-	memcpy(set->white, st->white, sizeof st->white);
-	memcpy(set->white_file, st->white_file, sizeof st->white_file);
-	set->white_line = st->white_line;
-}
-
 /* One line of the table (text without its line end). */
 static int
 one_line(struct reader *rd, char *text, struct header *h, char *buf,
@@ -1010,13 +982,12 @@ flop_read_columns(FILE *fp, const char *file, int flags, const char *columns,
 {
 	struct reader rd;
 	struct header h;
-	struct set_state st;
+	flop_set before = *set;
 	char *line = NULL, *buf = NULL;
 	size_t cap = 0, bufsize = 0;
 	ssize_t len;
 	int rc = ERR_OK, first_note = set->nnotes;
 
-	save_state(set, &st);
 	memset(&rd, 0, sizeof rd);
 	rd.file = file;
 	rd.flags = flags;
@@ -1061,10 +1032,12 @@ flop_read_columns(FILE *fp, const char *file, int flags, const char *columns,
 	free(h.c);
 	free(rd.geoms);
 	if (rc != ERR_OK) {
-		/* leave the set as it was */
-		set->n = rd.first;
+		/* leave the set as it was, keeping its (grown) arrays */
 		drop_notes(set, first_note);
-		restore_state(set, &st);
+		before.s = set->s;
+		before.cap = set->cap;
+		before.notes = set->notes;
+		*set = before;
 	}
 	return rc;
 }

@@ -329,6 +329,9 @@ test_read_layouts(void **state)
 		"sep=;\n\"Probe\";45\xc2\xb0" "as15\xc2\xb0 L*;45\xc2\xb0" "as15\xc2\xb0 a*;"
 		"45\xc2\xb0" "as15\xc2\xb0 b*;L* 45\xc2\xb0;a* 45\xc2\xb0;b* 45\xc2\xb0;"
 		"L*_110;a*_110;b*_110;;\np;90;1,5;2;50;3;4;20;5;6;;;\n",
+		/* tab separated names with blanks in them */
+		"Sample name\tGeometry\tL* (D65/10)\ta* (D65/10)\tb* (D65/10)\n"
+		"p\t45as15\t90\t1,5\t2\np\t45as45\t50\t3\t4\np\t45as110\t20\t5\t6\n",
 		/* a preamble before the header */
 		"Report\nInstrument: X, serial 12\n\nsample,geometry,L,a,b\n"
 		"p,45as15,90,1.5,2\np,45as45,50,3,4\np,45as110,20,5,6\n",
