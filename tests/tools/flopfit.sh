@@ -124,7 +124,7 @@ awk -v m="$(col "$tmp/green.tsv" g quad rgb_min)" 'BEGIN { exit !(m < 0) }' ||
 	fail "green rgb_min < 0"
 
 # ---- energy: the albedo flopfit reports is at most 1 for every coat form ----
-printf 'w,45,15,100,0,0\nw,45,25,100,0,0\nw,45,45,100,0,0\nw,45,75,100,0,0\nw,45,110,100,0,0\n' \
+printf 'sample,illum,aspecular,L,a,b\nw,45,15,100,0,0\nw,45,25,100,0,0\nw,45,45,100,0,0\nw,45,75,100,0,0\nw,45,110,100,0,0\n' \
 	>"$tmp/w100.csv"
 for coat in "" "-C mirror" "-r 0.05" "-g20 60" "-g60 60" "-g85 60"; do
 	for t in sum through bare; do
