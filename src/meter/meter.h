@@ -200,7 +200,9 @@ typedef struct meter_inner {
  * part).  *out gets the final partition in the inner aperture's
  * tangent-plane coordinates with each region's share of info->val
  * (allocated: free it).  The outer point must lie in the outer aperture
- * and above the horizon.  For pictures and tests.
+ * and above the horizon.  Refused for a lobe with power-law tails
+ * (brdf_model.power_tail), whose inner integrals run in polar cells.
+ * For pictures and tests.
  */
 int meter_inner_regions(const meter_geom *geom, double g, const brdf_inst *b,
 	const meter_opts *o, const double *point, meter_work *w,

@@ -89,6 +89,10 @@ meter_inner_regions(const meter_geom *geom, double g, const brdf_inst *b,
 	if (rc == ERR_OK && c->ks == 0.0)
 		rc = err_set(e, ERR_INPUT, "the material has no lobe: no inner "
 			"integral");
+	if (rc == ERR_OK && c->power_tail)
+		rc = err_set(e, ERR_INPUT, "%s has power-law tails: its inner "
+			"integrals run in polar cells, not rectangles",
+			b->model->name);
 	if (rc == ERR_OK && point != NULL) {
 		if (!(fabs(point[0]) <= c->src.hx && fabs(point[1]) <= c->src.hy))
 			rc = err_set(e, ERR_INPUT, "the outer point (%g, %g) deg "

@@ -46,6 +46,10 @@
 #define METER_STEP_SCALE 10.0
 /* Scale of the map in lobe deviations (measured: 3 to 4 are best). */
 #define METER_MAP_SCALE 3.0
+/* Radial scale of the polar map of a power-law lobe, in deviations: GGX
+ * falls as (1 + r^2 / 2)^-2 there, which x = sqrt(2) tan(u) turns into
+ * cos^2 u (measured: 1 and 2 cost twice as much). */
+#define METER_POLAR_SCALE 1.4142135623730951
 /* The lobe's core ends at this many deviations: a cell boundary there
  * keeps the core's cells free of the near-zero tail (measured best). */
 #define METER_MAP_CUT 6.0
@@ -135,6 +139,112 @@ map_cells(const axis_map *mx, const axis_map *my, cub_rect *cells,
 	return n > 0 ? (size_t)n : 0;   /* 0: cub_integrate refuses it */
 }
 
+/* Entry and exit distances (in lobe widths) of the ray from the mirror
+ * point at angle phi through the inner aperture; *t_out <= *t_in when it
+ * misses. */
+static void
+polar_ray(const flux_ctx *c, double phi, double *t_in, double *t_out)
+{
+	double d[2] = { c->polar_w[0] * cos(phi), c->polar_w[1] * sin(phi) };
+	double lo[2] = { -c->rec.hx, c->polar_ylo }, hi[2] = { c->rec.hx, c->rec.hy };
+	double a = 0.0, b = NUM_INF;
+	int k;
+
+	for (k = 0; k < 2; k++) {
+		if (d[k] != 0.0) {
+			double t1 = (lo[k] - c->polar_c[k]) / d[k], t2 = (hi[k] - c->polar_c[k]) / d[k];
+
+			a = fmax(a, fmin(t1, t2));
+			b = fmin(b, fmax(t1, t2));
+		} else if (c->polar_c[k] < lo[k] || c->polar_c[k] > hi[k]) {
+			b = -1.0;
+		}
+	}
+	*t_in = a;
+	*t_out = b;
+}
+
+/* The inner aperture's point for polar cell coordinates (rho in [0, 1]
+ * across the aperture along the ray, phi its angle) and the Jacobian. */
+static void
+polar_point(const flux_ctx *c, double rho, double phi, double *px,
+	double *py, double *jac)
+{
+	double t_in, t_out, u0, u1, u, t, r;
+
+	polar_ray(c, phi, &t_in, &t_out);
+	if (!(t_out > t_in)) {
+		*px = c->polar_c[0];
+		*py = c->polar_c[1];
+		*jac = 0.0;
+		return;
+	}
+	u0 = atan(t_in / METER_POLAR_SCALE);
+	u1 = atan(t_out / METER_POLAR_SCALE);
+	u = u0 + rho * (u1 - u0);
+	t = tan(u);
+	r = METER_POLAR_SCALE * t;
+	*jac = r * c->polar_w[0] * c->polar_w[1] * METER_POLAR_SCALE * (1.0 + t * t) * (u1 - u0);
+	*px = fmin(c->rec.hx, fmax(-c->rec.hx, c->polar_c[0] + r * c->polar_w[0] * cos(phi)));
+	*py = fmin(c->rec.hy, fmax(c->polar_ylo, c->polar_c[1] + r * c->polar_w[1] * sin(phi)));
+}
+
+/*
+ * Polar cells about the mirror point (inside the aperture or not) for a
+ * lobe with power-law tails: the lobe is a function of the width-scaled
+ * distance from it, made smooth by a radial tan map, where tensor maps
+ * leave a non-separable peak and a ridge along the diagonal.  One sector
+ * between each two of the aperture's corners, where the ray's entry or
+ * exit edge changes.  Returns the number of cells.
+ */
+static size_t
+polar_cells(flux_ctx *c, double mx, double my, const double w[2],
+	cub_rect *dom)
+{
+	double ylo = c->inner_half ? 0.0 : -c->rec.hy, a[6], ref;
+	double cx[4] = { c->rec.hx, -c->rec.hx, -c->rec.hx, c->rec.hx };
+	double cy[4] = { c->rec.hy, c->rec.hy, ylo, ylo };
+	int inside, na = 0, i, j;
+	size_t n = 0;
+
+	c->polar = 1;
+	c->polar_c[0] = mx;
+	c->polar_c[1] = c->inner_half ? 0.0 : my;
+	c->polar_w[0] = w[0];
+	c->polar_w[1] = w[1];
+	c->polar_ylo = ylo;
+	inside = fabs(mx) < c->rec.hx && c->polar_c[1] > ylo && c->polar_c[1] < c->rec.hy;
+	/* corner angles, unwrapped about the direction of the aperture's
+	 * centre (all within pi of it unless the point is inside) */
+	ref = atan2((0.5 * (ylo + c->rec.hy) - c->polar_c[1]) / w[1], -mx / w[0]);
+	for (i = 0; i < 4; i++) {
+		double t = atan2((cy[i] - c->polar_c[1]) / w[1], (cx[i] - mx) / w[0]);
+
+		while (t < ref - NUM_PI)
+			t += 2.0 * NUM_PI;
+		while (t > ref + NUM_PI)
+			t -= 2.0 * NUM_PI;
+		a[na++] = t;
+	}
+	for (i = 1; i < na; i++)
+		for (j = i; j > 0 && a[j] < a[j - 1]; j--) {
+			double t = a[j];
+
+			a[j] = a[j - 1];
+			a[j - 1] = t;
+		}
+	if (inside)
+		a[na++] = a[0] + 2.0 * NUM_PI;
+	for (i = 0; i + 1 < na; i++)
+		if (a[i + 1] > a[i])
+			c->cells[n++] = (cub_rect){ { 0.0, a[i] }, { 1.0, a[i + 1] } };
+	dom->lo[0] = 0.0;
+	dom->hi[0] = 1.0;
+	dom->lo[1] = a[0];
+	dom->hi[1] = a[na - 1];
+	return n;
+}
+
 static int
 inner_integrand(const double *x, void *vctx, unsigned fdim, double *fval,
 	double *ferr)
@@ -145,8 +255,13 @@ inner_integrand(const double *x, void *vctx, unsigned fdim, double *fval,
 
 	(void)fdim;
 	(void)ferr;
-	px = axis_map_x(&c->map[0], x[0], &dx);
-	py = axis_map_x(&c->map[1], x[1], &dy);
+	if (c->polar) {
+		polar_point(c, x[0], x[1], &px, &py, &dx);
+		dy = 1.0;
+	} else {
+		px = axis_map_x(&c->map[0], x[0], &dx);
+		py = axis_map_x(&c->map[1], x[1], &dy);
+	}
 	r = aperture_dir(&c->rec, px, py, &jac);
 	cos_r = v3_dot(r, c->frame.n);
 	if (cos_r <= 0.0) {
@@ -173,7 +288,9 @@ meter_inner_widths(const flux_ctx *c, double cos_s, double w[2])
  * Receptor maps for the current source point: both axes mapped about the
  * mirror point (which may lie outside the receptor), with cells split at
  * it, at the ends of the lobe's core and at the horizon; y from 0 only
- * when the inner integral is symmetric about the plane of incidence.
+ * when the inner integral is symmetric about the plane of incidence.  A
+ * narrow lobe with power-law tails gets polar cells instead, when the
+ * horizon does not cross the receptor.
  */
 static size_t
 inner_cells(flux_ctx *c, double cos_s, cub_rect *dom)
@@ -189,6 +306,11 @@ inner_cells(flux_ctx *c, double cos_s, cub_rect *dom)
 		m[1] = my;
 		nf = 1;
 	}
+	c->polar = 0;
+	if (nf && c->power_tail && !(fabs(c->rec_horizon) < h[0]) &&
+	    w[0] < METER_MAP_MAX_FRACTION * h[0] &&
+	    w[1] < METER_MAP_MAX_FRACTION * h[1])
+		return polar_cells(c, mx, my, w, dom);
 	for (k = 0; k < 2; k++) {
 		double cuts[4], lo = k == 1 && c->inner_half ? 0.0 : -h[k];
 		int nc = 0;
@@ -475,6 +597,7 @@ meter_flux_prepare(flux_ctx *c, const meter_geom *g, double offset,
 	c->ks = ks_lum * fresnel_scale_of(g, b, o);
 	lobe_widths(b, g->rotation, c->width);
 	c->mirror_lobe = b->model->mirror_lobe;
+	c->power_tail = b->model->power_tail;
 	c->rec_horizon = aperture_horizon_x(&c->rec, c->frame.n);
 	if (kd > 0.0) {
 		rc = projected_solid_angle(&c->src, c->frame.n, 0.1 * rel,

@@ -191,6 +191,11 @@ typedef struct flux_ctx {
 	double width[2];        /* lobe deviations (radians) along the
 	                         * apertures' x (in the plane) and y */
 	int mirror_lobe;
+	int power_tail;         /* the model's lobe has power-law tails */
+	int polar;              /* the current inner cells are polar */
+	double polar_c[2];      /* their centre, the mirror point */
+	double polar_w[2];      /* the lobe's deviations there, x and y */
+	double polar_ylo;       /* the receptor's lower y edge (0: half) */
 	double rec_horizon;     /* receptor x of the horizon, or NaN */
 	cub_work *inner;
 	cub_opts inner_opts;

@@ -49,6 +49,9 @@ typedef struct brdf_model {
 				   narrower by cos(theta) out of the plane */
 	int anisotropic;        /* params[roughness] and the next one are the
 				   widths along x and y; equal: isotropic */
+	int power_tail;         /* the lobe falls off as a power of the
+				   deviation (GGX: D ~ t^-4), not as a
+				   Gaussian; the meter maps it in polar cells */
 	/* Specular lobe f(p; l, v) in 1/sr, 0 below the horizon. */
 	double (*lobe)(const double *p, vec3 l, vec3 v);
 	/* Angular standard deviation (radians) of the reflected lobe about

@@ -146,5 +146,6 @@ const brdf_model brdf_ggx = {
 	},
 	.has_lobe = 1, .has_fresnel = 1, .roughness = 0, .roughness_up = 1,
 	.spec_default = 1.0,
+	.power_tail = 1,
 	.lobe = ggx_lobe, .width = ggx_width, .sample = ggx_sample, .pdf = ggx_pdf,
 };

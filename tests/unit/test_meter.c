@@ -643,7 +643,7 @@ test_narrow_microfacets(void **state)
 	static const char *ids[] = { "d523-20", "d523-60", "d523-85", "e430-30" };
 	static const struct { const char *model; double width; long most; } c[] = {
 		{ "cook-torrance", 1e-6, 40000 }, { "cook-torrance", 2e-6, 40000 },
-		{ "ggx", 1e-6, 600000 }, { "ggx", 5e-6, 600000 },
+		{ "ggx", 1e-6, 40000 }, { "ggx", 5e-6, 40000 },
 	};
 	meter_opts o;
 	size_t k, i;
@@ -706,6 +706,84 @@ test_anisotropic_small_width(void **state)
 				1e-12);
 		}
 	}
+}
+
+/*
+ * GGX's power-law lobe runs in polar cells about the mirror point; the
+ * same model mapped by the tensor maps of the Gaussian lobes (a second
+ * method, several times costlier) reads the same within both error
+ * estimates, from narrow to wide and with the mirror point inside the
+ * receptor or beside it (DOI's side receptors).
+ */
+static void
+test_power_tail_polar(void **state)
+{
+	static const char *ids[] = { "d523-60", "e430-30", "e430-doi", "d523-85" };
+	static const double alphas[] = { 1e-5, 3e-4, 5e-3 };
+	brdf_model tensor = *brdf_find("ggx");
+	meter_opts o;
+	long polar = 0, plain = 0;
+	size_t i, k;
+
+	(void)state;
+	tensor.power_tail = 0;
+	meter_opts_init(&o);
+	o.rel_tol = 1e-7;
+	for (i = 0; i < sizeof alphas / sizeof alphas[0]; i++)
+		for (k = 0; k < sizeof ids / sizeof ids[0]; k++) {
+			brdf_inst b = material("ggx", "alpha", alphas[i], 1.0);
+			brdf_inst bt = b;
+			meter_reading rp, rt;
+
+			bt.model = &tensor;
+			rp = read_at(ids[k], NULL, &b, &o);
+			rt = read_at(ids[k], NULL, &bt, &o);
+			assert_true(fabs(rp.value - rt.value) <= rp.err + rt.err);
+			polar += rp.evals;
+			plain += rt.evals;
+		}
+	assert_true(2 * polar < plain);
+}
+
+/*
+ * The cost is flat in width: across the documented ranges every reading
+ * at the default tolerance takes at most 100,000 evaluations for GGX,
+ * and Cook-Torrance no more than the isotropic Ward lobe of the same
+ * width (the haze index is two readings and left out).
+ */
+static void
+test_flat_cost(void **state)
+{
+	static const double widths[] = { 1e-6, 1e-5, 1e-4, 1e-3, 3e-3, 1e-2,
+		0.1, 1.0 };
+	meter_opts o;
+	long most[3] = { 0, 0, 0 };
+	size_t i;
+	int k, m;
+
+	(void)state;
+	meter_opts_init(&o);
+	for (i = 0; i < sizeof widths / sizeof widths[0]; i++)
+		for (k = 0; k < meter_instrument_count(); k++) {
+			const meter_instrument *ins = meter_instrument_at(k);
+			static const char *models[3] = { "ggx", "cook-torrance",
+				"ward-gmd" }, *params[3] = { "alpha", "m", "alpha_x" };
+
+			if (ins->kind == METER_HAZE_INDEX)
+				continue;
+			for (m = 0; m < 3; m++) {
+				brdf_inst b = material(models[m], params[m],
+					widths[i], 0.5);
+				meter_reading r;
+
+				r = read_at(ins->id, NULL, &b, &o);
+				most[m] = r.evals > most[m] ? r.evals : most[m];
+			}
+		}
+	print_message("most evaluations: ggx %ld, cook-torrance %ld, "
+		"ward-gmd %ld\n", most[0], most[1], most[2]);
+	assert_true(most[0] <= 100000);
+	assert_true(most[1] <= 1.1 * most[2]);
 }
 
 static void
@@ -776,6 +854,8 @@ main(void)
 		cmocka_unit_test(test_undefined_doi),
 		cmocka_unit_test(test_narrow_microfacets),
 		cmocka_unit_test(test_anisotropic_small_width),
+		cmocka_unit_test(test_power_tail_polar),
+		cmocka_unit_test(test_flat_cost),
 		cmocka_unit_test(test_bad_geometry),
 		cmocka_unit_test(test_budget_reported),
 	};
