@@ -428,7 +428,7 @@ main(int argc, char **argv)
 		{ .name = "-b", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
 		  .fn = tool_opt_budget, .dest = &o.max_evals,
 		  .metavar = "budget", .help = "Model evaluations allowed per "
-		  "reading (default 2e6, more below -t 1e-5)." },
+		  "reading (default 2e6, more below -rtol 1e-5)." },
 		{ .name = "-w", .kind = TOOL_CHOICE, .dest = &o.weighting,
 		  .choices = weights, .values = weight_values,
 		  .metavar = "srgb|radiance", .help = "Luminance weights of the "
@@ -464,7 +464,8 @@ main(int argc, char **argv)
 		{ .name = "-tilt", .kind = TOOL_REAL, .nval = 1, .lo = -1e9,
 		  .hi = 1e9, .dest = &go.tilt, .seen = &go.have_tilt,
 		  .metavar = "deg", .help = "Tilt of the sample in the plane of "
-		  "incidence; the standard stays level." },
+		  "incidence, as of one not lying flat: the apertures stay "
+		  "put and the standard level." },
 		{ .name = "-sweep", .kind = TOOL_CALL, .nval = 4, .fn = opt_sweep,
 		  .dest = &sw, .seen = &do_sweep, .metavar = "param lo hi n",
 		  .help = "Readings against param (spec, rough or a parameter "
