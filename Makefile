@@ -2,8 +2,10 @@
 #
 #   make            library and tools (build/); never installs packages
 #   make deps       install (as root) or name the Debian packages needed
-#   make check      unit tests, tool tests, man-page lint and examples,
-#                   then the unit and tool tests again under ASan + UBSan
+#   make check      unit tests, tool tests, man-page lint, the installed
+#                   tree (a staged install: layout, headers, examples/ and
+#                   every man-page example, RAYPATH unset), then the unit
+#                   and tool tests again under ASan + UBSan
 #   make demo       standard readings of example materials into out/
 #   make bench      accuracy-versus-cost tables
 #   make compat     vtrace's ray mode against Radiance's rtrace, when
