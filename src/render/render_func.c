@@ -396,14 +396,15 @@ rt_func_coef(rt_thread *t, const rt_mat *m, int shadow, int which,
 }
 
 int
-rt_func_tex(rt_thread *t, const rt_mat *m, const rt_func_ray *r, vec3 *pert)
+rt_func_vector(rt_thread *t, const rt_mat *m, const rt_func_ray *r,
+	vec3 *out)
 {
 	const struct rt_func *fn = m->func;
 	double v[3] = { 0, 0, 0 };
 	cal_state *st;
 	int i;
 
-	*pert = v3(0, 0, 0);
+	*out = v3(0, 0, 0);
 	if (rt_func_set_ray(t, m, 0, r) != 0 || (st = state_of(t, m, 0)) == NULL)
 		return -1;
 	for (i = 0; i < 3; i++) {
@@ -413,31 +414,9 @@ rt_func_tex(rt_thread *t, const rt_mat *m, const rt_func_ray *r, vec3 *pert)
 		    cal_eval_var(st, fn->coef[i], &v[i], &e) != ERR_OK)
 			return -1;
 	}
-	*pert = v3(v[0], v[1], v[2]);
-	return 0;
-}
-
-int
-rt_func_orient(rt_thread *t, const rt_mat *m, const rt_func_ray *r, vec3 *u)
-{
-	const struct rt_func *fn = m->func;
-	double v[3] = { 0, 0, 0 };
-	cal_state *st;
-	int i;
-
-	*u = v3(0, 0, 0);
-	if (rt_func_set_ray(t, m, 0, r) != 0 || (st = state_of(t, m, 0)) == NULL)
-		return -1;
-	for (i = 0; i < 3; i++) {
-		err_rec e;
-
-		if (fn->coef[i] >= 0 &&
-		    cal_eval_var(st, fn->coef[i], &v[i], &e) != ERR_OK)
-			return -1;
-	}
-	*u = v3(v[0], v[1], v[2]);
+	*out = v3(v[0], v[1], v[2]);
 	if (fn->has_xf)
-		*u = rt_xf_dir(&fn->xf, *u);
+		*out = rt_xf_dir(&fn->xf, *out);
 	return 0;
 }
 

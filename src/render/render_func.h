@@ -36,16 +36,12 @@ int rt_func_brdf(rt_thread *t, const rt_mat *m, vec3 l, double omega,
 int rt_func_coef(rt_thread *t, const rt_mat *m, int shadow, int which,
 	double c[3]);
 
-/* The normal perturbation of texfunc m for the ray r (r->np the normal
- * as perturbed so far); nonzero, with *pert zero, on a compute error. */
-int rt_func_tex(rt_thread *t, const rt_mat *m, const rt_func_ray *r,
-	vec3 *pert);
-
-/* The orientation vector of plastic2 or metal2 m for the ray r, in world
- * coordinates (through the transform arguments); nonzero, with *u zero,
- * on a compute error. */
-int rt_func_orient(rt_thread *t, const rt_mat *m, const rt_func_ray *r,
-	vec3 *u);
+/* The vector of texfunc m (its normal perturbation) or of plastic2 or
+ * metal2 m (its orientation) for the ray r (r->np the normal as perturbed
+ * so far), in world coordinates (through the transform arguments);
+ * nonzero, with *out zero, on a compute error. */
+int rt_func_vector(rt_thread *t, const rt_mat *m, const rt_func_ray *r,
+	vec3 *out);
 
 /* Does material m let shadow rays through (BRTDfunc transmission)? */
 int rt_func_transmits(const rt_mat *m);

@@ -508,7 +508,7 @@ shade_aniso(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 	fr.np = sp->n;
 	fr.rdotp = sp->pdot;
 	memcpy(fr.col, m->col, sizeof fr.col);
-	if (rt_func_orient(t, m, &fr, &u) != 0)
+	if (rt_func_vector(t, m, &fr, &u) != 0)
 		t->st.func_errors++;
 	nd.v = v3_cross(sp->n, u);
 	if (v3_normalize(&nd.v) != 0) {
@@ -716,7 +716,7 @@ apply_textures(rt_thread *t, const rt_prim *p, shade_pt *sp)
 			r.rdotp = -v3_dot(sp->d, pn);
 			r.col[0] = r.col[1] = r.col[2] = 1;
 			r.t = sp->t;
-			if (rt_func_tex(t, &c->mats[m], &r, &dp) != 0) {
+			if (rt_func_vector(t, &c->mats[m], &r, &dp) != 0) {
 				t->st.func_errors++;    /* no perturbation */
 				continue;
 			}
