@@ -122,22 +122,32 @@ rt_xf_parse(rt_xf *x, int argc, char **argv, err_rec *e)
 	return ERR_OK;
 }
 
+/* R d, or R^T d when back (R = A / sca). */
+static vec3
+xf_rotate(const rt_xf *x, vec3 d, int back)
+{
+	double in[3] = { d.x, d.y, d.z }, out[3];
+	int i, k;
+
+	for (i = 0; i < 3; i++) {
+		out[i] = 0;
+		for (k = 0; k < 3; k++)
+			out[i] += (back ? x->a[k][i] : x->a[i][k]) * in[k];
+		out[i] /= x->sca;
+	}
+	return v3(out[0], out[1], out[2]);
+}
+
 vec3
 rt_xf_dir(const rt_xf *x, vec3 d)
 {
-	return v3((x->a[0][0] * d.x + x->a[0][1] * d.y + x->a[0][2] * d.z) /
-		x->sca, (x->a[1][0] * d.x + x->a[1][1] * d.y + x->a[1][2] * d.z) /
-		x->sca, (x->a[2][0] * d.x + x->a[2][1] * d.y + x->a[2][2] * d.z) /
-		x->sca);
+	return xf_rotate(x, d, 0);
 }
 
 vec3
 rt_xf_inv_dir(const rt_xf *x, vec3 d)
 {
-	return v3((x->a[0][0] * d.x + x->a[1][0] * d.y + x->a[2][0] * d.z) /
-		x->sca, (x->a[0][1] * d.x + x->a[1][1] * d.y + x->a[2][1] * d.z) /
-		x->sca, (x->a[0][2] * d.x + x->a[1][2] * d.y + x->a[2][2] * d.z) /
-		x->sca);
+	return xf_rotate(x, d, 1);
 }
 
 vec3
