@@ -230,7 +230,7 @@ install-check: all
 regress: $(BINS)
 	@if [ -x scripts/regress ]; then scripts/regress $(BUILD) check; fi
 
-# vtrace -i against rtrace ray by ray; says so and does nothing without
+# vtrace -rays against rtrace ray by ray; says so and does nothing without
 # Radiance on PATH (make check never needs it).
 compat: $(BINS)
 	@scripts/compat $(BUILD)
