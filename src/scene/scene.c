@@ -74,6 +74,127 @@ scene_add_file(scene *s, const char *name)
 	return copy;
 }
 
+/* The modifier named by modw for a primitive of kind k called q (quoted):
+ * void, or a modifier defined before, that a material may only be
+ * modified by textures and that a surface's chain ends in a material. */
+static int
+resolve_modifier(scene_reader *r, const scene_word *modw, scene_kind k,
+	const char *q, int *out)
+{
+	const char *kn = scene_kind_name(k);
+
+	*out = -1;
+	if (!scene_word_is(modw, "void")) {
+		char mq[QUOTE_MAX + 4], *mname = scene_word_dup(modw);
+
+		if (mname == NULL)
+			return scene_nomem(r);
+		*out = scene_find_material(r->s, mname);
+		free(mname);
+		scene_quote(mq, sizeof mq, modw->p, modw->len);
+		if (*out < 0)
+			return err_set_at(r->e, ERR_INPUT, r->file, modw->line,
+				"undefined modifier '%s'", mq);
+		if (scene_kind_is_material(k) && !scene_kind_is_texture(k) &&
+		    (!scene_kind_is_texture(r->s->mat[*out].kind) ||
+		    scene_chain_material(r->s, *out) >= 0)) {
+			int bad = scene_chain_material(r->s, *out);
+
+			return err_set_at(r->e, ERR_INPUT, r->file, modw->line,
+				"%s '%s' is modified by %s '%s': only textures "
+				"may modify a material", kn, q,
+				scene_kind_name(r->s->mat[bad].kind),
+				r->s->mat[bad].name);
+		}
+	}
+	if (!scene_kind_is_material(k) && scene_chain_material(r->s, *out) < 0)
+		return err_set_at(r->e, ERR_INPUT, r->file, modw->line,
+			*out < 0 ? "%s '%s' has no material (void)" :
+			"%s '%s' has no material: its modifiers end in void", kn, q);
+	return ERR_OK;
+}
+
+/* Append p to the scene's modifiers or surfaces (the scene owns it). */
+static int
+add_prim(scene_reader *r, const scene_prim *p)
+{
+	if (scene_kind_is_material(p->kind)) {
+		if (scene_grow((void **)&r->s->mat, &r->s->capmat, r->s->nmat + 1,
+			sizeof *r->s->mat) != 0)
+			return scene_nomem(r);
+		r->s->mat[r->s->nmat++] = *p;
+	} else {
+		if (scene_grow((void **)&r->s->surf, &r->s->capsurf, r->s->nsurf + 1,
+			sizeof *r->s->surf) != 0)
+			return scene_nomem(r);
+		r->s->surf[r->s->nsurf++] = *p;
+	}
+	return ERR_OK;
+}
+
+/*
+ * "modifier alias identifier reference": a modifier with the type and
+ * arguments of the modifier reference defined before it, modified by
+ * modifier, or by the reference's own modifier when that is "inherit".
+ * Surfaces cannot be aliased.
+ */
+static int
+read_alias(scene_reader *r, const scene_word *modw)
+{
+	char q[QUOTE_MAX + 4], rq[QUOTE_MAX + 4], *rname;
+	const scene_prim *ref;
+	scene_prim p;
+	scene_word idw, refw;
+	int rc, i, k;
+
+	memset(&p, 0, sizeof p);
+	if ((rc = scene_need_word(r, &idw, "identifier", "alias")) != ERR_OK)
+		return rc;
+	scene_quote(q, sizeof q, idw.p, idw.len);
+	if ((rc = scene_need_word(r, &refw, "reference", q)) != ERR_OK)
+		return rc;
+	scene_quote(rq, sizeof rq, refw.p, refw.len);
+	if ((rname = scene_word_dup(&refw)) == NULL)
+		return scene_nomem(r);
+	k = scene_find_material(r->s, rname);
+	free(rname);
+	if (k < 0)
+		return err_set_at(r->e, ERR_INPUT, r->file, refw.line,
+			"alias '%s': no modifier '%s' defined before it (surfaces "
+			"cannot be aliased)", q, rq);
+	ref = &r->s->mat[k];
+	p.kind = ref->kind;
+	p.loc.file = r->file;
+	p.loc.line = idw.line;
+	if (scene_word_is(modw, "inherit"))
+		p.modifier = ref->modifier;
+	else if ((rc = resolve_modifier(r, modw, ref->kind, q, &p.modifier)) !=
+	    ERR_OK)
+		return rc;
+	if ((p.name = scene_word_dup(&idw)) == NULL)
+		return scene_nomem(r);
+	/* ref may move when the list grows: copy before adding */
+	if (ref->nstr > 0 &&
+	    (p.str = calloc((size_t)ref->nstr, sizeof *p.str)) == NULL)
+		goto nomem;
+	for (i = 0; i < ref->nstr; i++, p.nstr++)
+		if ((p.str[i] = strdup(ref->str[i])) == NULL)
+			goto nomem;
+	if (ref->nreal > 0 &&
+	    (p.real = malloc((size_t)ref->nreal * sizeof *p.real)) == NULL)
+		goto nomem;
+	if (ref->nreal > 0)
+		memcpy(p.real, ref->real, (size_t)ref->nreal * sizeof *p.real);
+	p.nreal = ref->nreal;
+	if ((rc = add_prim(r, &p)) == ERR_OK)
+		return ERR_OK;
+	prim_free(&p);
+	return rc;
+nomem:
+	prim_free(&p);
+	return scene_nomem(r);
+}
+
 static int
 read_prim(scene_reader *r, const scene_word *modw)
 {
@@ -92,6 +213,8 @@ read_prim(scene_reader *r, const scene_word *modw)
 			"unexpected end of input after '%s'", q);
 	if (rc != ERR_OK)
 		return rc;
+	if (scene_word_is(&typew, "alias"))
+		return read_alias(r, modw);
 	ki = scene_kind_find(&typew);
 	if (ki == NULL) {
 		scene_quote(q, sizeof q, typew.p, typew.len);
@@ -115,46 +238,9 @@ read_prim(scene_reader *r, const scene_word *modw)
 		return scene_nomem(r);
 	scene_quote(q, sizeof q, name, idw.len);
 
-	/* modifier */
-	if (scene_word_is(modw, "void")) {
-		p.modifier = -1;
-	} else {
-		char mq[QUOTE_MAX + 4], *mname = scene_word_dup(modw);
-
-		if (mname == NULL) {
-			rc = scene_nomem(r);
-			goto fail;
-		}
-		p.modifier = scene_find_material(r->s, mname);
-		free(mname);
-		scene_quote(mq, sizeof mq, modw->p, modw->len);
-		if (p.modifier < 0) {
-			rc = err_set_at(r->e, ERR_INPUT, r->file, modw->line,
-				"undefined modifier '%s'", mq);
-			goto fail;
-		}
-		if (scene_kind_is_material(ki->kind) &&
-		    !scene_kind_is_texture(ki->kind) &&
-		    (!scene_kind_is_texture(r->s->mat[p.modifier].kind) ||
-		    scene_chain_material(r->s, p.modifier) >= 0)) {
-			int bad = scene_chain_material(r->s, p.modifier);
-
-			rc = err_set_at(r->e, ERR_INPUT, r->file, modw->line,
-				"%s '%s' is modified by %s '%s': only textures "
-				"may modify a material", ki->name, q,
-				scene_kind_name(r->s->mat[bad].kind),
-				r->s->mat[bad].name);
-			goto fail;
-		}
-	}
-	if (!scene_kind_is_material(ki->kind) &&
-	    scene_chain_material(r->s, p.modifier) < 0) {
-		rc = err_set_at(r->e, ERR_INPUT, r->file, modw->line,
-			p.modifier < 0 ? "%s '%s' has no material (void)" :
-			"%s '%s' has no material: its modifiers end in void",
-			ki->name, q);
+	if ((rc = resolve_modifier(r, modw, ki->kind, q, &p.modifier)) !=
+	    ERR_OK)
 		goto fail;
-	}
 
 	/* strings */
 	if ((rc = scene_read_count(r, "string count", q, &ns)) != ERR_OK)
@@ -224,22 +310,8 @@ read_prim(scene_reader *r, const scene_word *modw)
 	}
 	if ((rc = scene_check_prim(r, &p, p.loc.line)) != ERR_OK)
 		goto fail;
-
-	if (scene_kind_is_material(ki->kind)) {
-		if (scene_grow((void **)&r->s->mat, &r->s->capmat, r->s->nmat + 1,
-			sizeof *r->s->mat) != 0) {
-			rc = scene_nomem(r);
-			goto fail;
-		}
-		r->s->mat[r->s->nmat++] = p;
-	} else {
-		if (scene_grow((void **)&r->s->surf, &r->s->capsurf, r->s->nsurf + 1,
-			sizeof *r->s->surf) != 0) {
-			rc = scene_nomem(r);
-			goto fail;
-		}
-		r->s->surf[r->s->nsurf++] = p;
-	}
+	if ((rc = add_prim(r, &p)) != ERR_OK)
+		goto fail;
 	return ERR_OK;
 fail:
 	prim_free(&p);

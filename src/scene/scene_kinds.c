@@ -39,7 +39,7 @@ static const char *const unsupported[] = {
 	"metdata", "transfunc", "transdata", "BSDF", "aBSDF", "ashik2",
 	"WGMDfunc", "texdata", "colorfunc", "brightfunc", "colordata",
 	"brightdata", "colorpict", "colortext", "brighttext", "mixfunc",
-	"mixdata", "mixpict", "mixtext", "instance", "mesh", "alias",
+	"mixdata", "mixpict", "mixtext", "instance", "mesh",
 };
 
 const char *

@@ -147,6 +147,26 @@ vtrace -vp 1 -5 1 -vd 0 1 -.2 -x 16 -y 16 -o an.hdr an.rad an2.rad an-geo.rad ||
 check_bad "both roughnesses must exceed 1e-6" \
 	"void plastic2 m 4 1 0 0 . 0 6 .5 .5 .5 .05 .05 0"
 
+# alias: a scene through aliases is the scene with the originals, pixel
+# for pixel
+cat > orig.rad <<'END'
+void texfunc tilt 4 .2 0 0 . 0 0
+tilt plastic red 0 0 5 .7 .3 .2 .05 .05
+void light l 0 0 3 9 9 9
+l sphere lamp 0 0 4 1 -4 3 .2
+END
+cp orig.rad al.rad
+printf 'red sphere b 0 0 4 0 0 0 1\n' >> orig.rad
+printf 'inherit alias red2 red\nvoid alias red3 red2\n' >> al.rad
+printf 'tilt alias red4 red3\nred4 sphere b 0 0 4 0 0 0 1\n' >> al.rad
+vtrace -vp 1 -5 1 -vd 0 1 -.2 -x 16 -y 16 -o orig.hdr orig.rad || fail "orig"
+vtrace -vp 1 -5 1 -vd 0 1 -.2 -x 16 -y 16 -o al.hdr al.rad || fail "alias"
+pixels orig.hdr > po; pixels al.hdr > pal
+cmp -s po pal || fail "a scene through aliases differs from the originals"
+check_bad "surfaces cannot be aliased" "void plastic m 0 0 5 1 1 1 0 0
+m sphere s 0 0 4 0 0 0 1
+void alias a s"
+
 # usage errors and missing files
 vtrace -x 0 -o u.hdr s.rad 2> err; [ $? -eq 1 ] || fail "-x 0 accepted"
 vtrace -bogus s.rad 2> err; [ $? -eq 1 ] || fail "unknown option accepted"

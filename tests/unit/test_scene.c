@@ -86,6 +86,41 @@ test_latest_definition_wins(void **state)
 
 /* Textures share the modifiers' list; a surface's chain ends in its
  * material, whichever side of the material the textures are on. */
+/* An alias copies the type and arguments of the modifier it names, takes
+ * the modifier written before it or, with "inherit", the original's, and
+ * later definitions of the original do not change it. */
+static void
+test_alias(void **state)
+{
+	static const char text[] =
+		"void texfunc t 4 0 0 0 . 0 0\n"
+		"t plastic red 0 0 5 .8 .1 .1 .05 .02\n"
+		"inherit alias red2 red\n"
+		"void alias red3 red2\n"
+		"void plastic red 0 0 5 0 1 0 0 0\n"
+		"red3 sphere s 0 0 4 0 0 0 1\n";
+	scene s;
+	err_rec e;
+	int i;
+
+	(void)state;
+	scene_init(&s);
+	assert_int_equal(scene_read_text(&s, text, strlen(text), "a.rad", NULL,
+		&e), ERR_OK);
+	assert_int_equal(s.nmat, 5);
+	for (i = 2; i <= 3; i++) {
+		assert_int_equal(s.mat[i].kind, SCENE_PLASTIC);
+		assert_int_equal(s.mat[i].nreal, 5);
+		assert_true(s.mat[i].real[0] == .8 && s.mat[i].real[4] == .02);
+		assert_int_equal(s.mat[i].loc.line, i + 1);
+	}
+	assert_string_equal(s.mat[2].name, "red2");
+	assert_int_equal(s.mat[2].modifier, 0);     /* inherited: t */
+	assert_int_equal(s.mat[3].modifier, -1);    /* void */
+	assert_int_equal(s.surf[0].modifier, 3);
+	scene_free(&s);
+}
+
 static void
 test_texture_chains(void **state)
 {
@@ -125,6 +160,14 @@ static const struct bad_case {
 } bad_cases[] = {
 	{ "void plastik m 0 0 5 1 1 1 0 0\n", 1, "unknown type 'plastik'" },
 	{ "void glass g 0 0 3 1 1 1\n", 1, "type 'glass' is not supported" },
+	{ "void alias a b\n", 1, "no modifier 'b' defined before it" },
+	{ "void plastic m 0 0 5 1 1 1 0 0\nm sphere s 0 0 4 0 0 0 1\n"
+	  "void alias a s\n", 3, "surfaces cannot be aliased" },
+	{ "void plastic a 0 0 5 1 1 1 0 0\na alias b a\n", 2,
+		"only textures may modify a material" },
+	{ "void plastic a 0 0 5 1 1 1 0 0\nvoid alias b\n", 2, "end of input" },
+	{ "void plastic a 0 0 5 1 1 1 0 0\ninherit plastic b 0 0 5 1 1 1 0 0\n", 2,
+		"undefined modifier 'inherit'" },
 	{ "\nnone sphere s 0 0 4 0 0 0 1\n", 2, "undefined modifier 'none'" },
 	{ "void sphere s 0 0 4 0 0 0 1\n", 1, "has no material" },
 	{ "void texfunc t 4 0 0 0 . 0 0\nt sphere s 0 0 4 0 0 0 1\n", 2,
@@ -400,6 +443,7 @@ main(void)
 		cmocka_unit_test(test_good_scene),
 		cmocka_unit_test(test_latest_definition_wins),
 		cmocka_unit_test(test_texture_chains),
+		cmocka_unit_test(test_alias),
 		cmocka_unit_test(test_bad_inputs),
 		cmocka_unit_test(test_nul_bytes),
 		cmocka_unit_test(test_long_lines),
