@@ -449,7 +449,8 @@ fit_one(const struct options *o, const lab_space *sp, const flop_sample *s,
 	    (o->coat && coat_init(&r->co, &r->base, o->coat == 1 ? COAT_MIRROR
 	    : COAT_GLOSSY, o->ior, o->alpha, o->ss, s->illumination, &e)
 	    != ERR_OK) || (o->energy && coat_conserve(&r->base, o->coat ?
-	    &r->co : NULL, &r->energy, &e) != ERR_OK)) {
+	    &r->co : NULL, &r->energy, &e) != ERR_OK) ||
+	    (!o->coat && flop_base_split(&r->base) != ERR_OK)) {
 		if (e.file[0] == '\0')
 			snprintf(e.file, sizeof e.file, "%s", s->file), e.line = s->line;
 		return tool_fail(prog, &e);

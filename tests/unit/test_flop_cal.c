@@ -209,7 +209,7 @@ test_written_material_matches_library(void **state)
 	lab_space sp;
 	err_rec e;
 	int pi, form, surf, ni, tv, pv, ti, k;
-	long checked = 0, mirrors = 0;
+	long checked = 0, mirrors = 0, split = 0;
 	FILE *fp;
 
 	(void)state;
@@ -248,6 +248,12 @@ test_written_material_matches_library(void **state)
 				&c, &e), ERR_OK);
 		assert_int_equal(flop_base_init(&b, &c, &sp, FLOP_NORM_PEAK, &e),
 			ERR_OK);
+		if (form < 0) {     /* the base alone: its Lambertian part split off */
+			assert_int_equal(flop_base_split(&b), ERR_OK);
+			for (k = 0; k < 3; k++)
+				assert_true(b.diffuse[k] > 0);
+			split++;
+		}
 		if (form >= 0)
 			assert_int_equal(coat_init(&co, &b, (enum coat_surface)surf,
 				iors[ni], 0.03 + 0.1 * pi, (enum coat_ss)form,
@@ -264,8 +270,8 @@ test_written_material_matches_library(void **state)
 		assert_int_equal(m.nint, 0);
 		assert_int_equal(m.nreal, 9 + flop_cal_args(&b, nargs));
 		for (k = 0; k < 9; k++)     /* front diffuse: the Lambertian part */
-			assert_true(m.real[k] == (k < 3 ? (form >= 0 ? co.base.diffuse[k]
-				: b.diffuse[k]) : 0));
+			assert_close(m.real[k], k < 3 ? (form >= 0 ? co.base.diffuse[k]
+				: b.diffuse[k]) : 0, 0, 1e-11);
 		rad_eval_open(&m, &r);
 		for (tv = 1; tv < 90; tv += 11)
 			for (pv = 0; pv < 360; pv += 45) {
@@ -296,7 +302,9 @@ test_written_material_matches_library(void **state)
 						if (cal_call(r.st, r.fn[k], lv, 4, &got, &e) != ERR_OK)
 							fail_msg("%s: %s", s->name, e.msg);
 						/* the function is the rest of the diffuse part,
-						 * above the horizon */
+						 * above the horizon, and never negative (BRTDfunc
+						 * would drop it) */
+						assert_true(got >= 0);
 						if (l.z > 0)
 							got += m.real[k] / NUM_PI;
 						assert_close(got, rho[k], 1e-12, 1e-6);
@@ -308,6 +316,7 @@ test_written_material_matches_library(void **state)
 				}
 	assert_true(checked > 100000);
 	assert_true(mirrors > 1000);
+	assert_true(split > 0);
 	flop_set_free(&set);
 }
 
@@ -462,6 +471,8 @@ test_written_energy(void **state)
 				s->illumination, &e), ERR_OK);
 		assert_int_equal(coat_conserve(&b, cf >= 0 ? &co : NULL, &en, &e),
 			ERR_OK);
+		if (cf < 0)
+			assert_int_equal(flop_base_split(&b), ERR_OK);
 		mem = open_memstream(&text, &len);
 		assert_non_null(mem);
 		assert_int_equal(coat_write_rad(mem, "paint", &b, cf >= 0 ? &co : NULL,
