@@ -26,6 +26,21 @@
 #include "colour/lab.h"
 #include "meter/meter.h"
 
+/* The shipped paint data. */
+static void
+read_paints(flop_set *set)
+{
+	err_rec e;
+	FILE *fp = fopen(test_path("tests/data/paints/derived_multiangle_lab.csv"),
+		"r");
+
+	assert_non_null(fp);
+	err_clear(&e);
+	flop_set_init(set);
+	assert_int_equal(flop_read(fp, "paints", 0, set, &e), ERR_OK);
+	fclose(fp);
+}
+
 static void
 test_cal_matches_library(void **state)
 {
@@ -38,7 +53,6 @@ test_cal_matches_library(void **state)
 	cal_state *st;
 	flop_set set;
 	err_rec e;
-	FILE *fp;
 
 	(void)state;
 	err_clear(&e);
@@ -60,11 +74,7 @@ test_cal_matches_library(void **state)
 	st = cal_state_new(prog, &e);
 	assert_non_null(st);
 
-	fp = fopen(test_path("tests/data/paints/derived_multiangle_lab.csv"), "r");
-	assert_non_null(fp);
-	flop_set_init(&set);
-	assert_int_equal(flop_read(fp, "paints", 0, &set, &e), ERR_OK);
-	fclose(fp);
+	read_paints(&set);
 	for (i = 0; i < set.n; i++)
 		for (kind = 0; kind < FLOP_NKINDS; kind++)
 			for (norm = 0; norm < 2; norm++)
@@ -210,15 +220,10 @@ test_written_material_matches_library(void **state)
 	err_rec e;
 	int pi, form, surf, ni, tv, pv, ti, k;
 	long checked = 0, mirrors = 0, split = 0;
-	FILE *fp;
 
 	(void)state;
 	err_clear(&e);
-	fp = fopen(test_path("tests/data/paints/derived_multiangle_lab.csv"), "r");
-	assert_non_null(fp);
-	flop_set_init(&set);
-	assert_int_equal(flop_read(fp, "paints", 0, &set, &e), ERR_OK);
-	fclose(fp);
+	read_paints(&set);
 	assert_int_equal(lab_space_init(&sp, "d65/10", "radiance", &e), ERR_OK);
 	for (pi = 0; pi < 5; pi++)
 		for (form = -1; form < 3; form++)
@@ -419,15 +424,10 @@ test_written_energy(void **state)
 	err_rec e;
 	int pi, cf, form, k, n = 0;
 	double worst = 0, diff = 0;
-	FILE *fp;
 
 	(void)state;
 	err_clear(&e);
-	fp = fopen(test_path("tests/data/paints/derived_multiangle_lab.csv"), "r");
-	assert_non_null(fp);
-	flop_set_init(&set);
-	assert_int_equal(flop_read(fp, "paints", 0, &set, &e), ERR_OK);
-	fclose(fp);
+	read_paints(&set);
 	assert_int_equal(lab_space_init(&sp, "d65/2", "srgb", &e), ERR_OK);
 	for (k = 0; k < 3; k++)
 		assert_int_equal(coat_alpha_for_gloss(1.5,
