@@ -54,8 +54,18 @@
  * in constant expression").  Evaluation allocates nothing and looks up no
  * names; cal_eval_expr parses and allocates, so it is for tests and tools.
  *
+ * Work and stack are bounded per top-level evaluation (cal_call,
+ * cal_eval_var, cal_eval_expr): entering a body adds its node count to the
+ * work done, which may not pass max_eval_work (so f(n) = if(n, f(n-1) +
+ * f(n-1), 1) with f(40) stops after about 10^7 nodes, not 2^40 calls), and
+ * its height to the frames in use, which may not pass max_eval_frames.  An
+ * evaluation never needs more C stack than cal_stack_bytes(lim): a thread
+ * that evaluates should have that much on top of its own needs (the
+ * renderer's threads do; tools run their evaluating work in such a thread).
+ *
  * Statuses: ERR_OK; ERR_INPUT syntax or reference errors; ERR_LIMIT a limit
- * of cal_limits (nesting, recursion, size); ERR_NOMEM; ERR_SYSTEM file
+ * of cal_limits (nesting, recursion, size, work), located at the definition
+ * that was being entered; ERR_NOMEM; ERR_SYSTEM file
  * errors; CAL_ERR_COMPUTE a math domain error during evaluation (sqrt of a
  * negative number, log of 0, acos(2), division by 0, select or arg index
  * out of range, a result that is not finite) -- Radiance's "compute error",
@@ -85,7 +95,10 @@ typedef struct cal_limits {
 	int max_depth;         /* expression nesting in the source (1000) */
 	int max_call_depth;    /* nested calls, variables, arguments (1024) */
 	long max_eval_frames;  /* evaluation stack budget in expression levels
-	                          (10000; about 128 bytes of C stack each) */
+	                          (10000; cal_stack_bytes says what C stack
+	                          they need) */
+	long max_eval_work;    /* expression nodes visited in one top-level
+	                          evaluation (10000000) */
 	int max_name;          /* identifier length in bytes (255) */
 	long max_file_bytes;   /* size of one file or string (32 MiB) */
 	long max_nodes;        /* expression nodes in one program (1000000) */
@@ -107,6 +120,14 @@ typedef struct cal_stats {
 } cal_stats;
 
 void cal_limits_default(cal_limits *lim);
+
+/*
+ * The most C stack one evaluation under lim (NULL: the defaults) can use:
+ * max_eval_frames times a bound on the bytes of one expression level in
+ * this build (CAL_FRAME_BYTES, checked by the unit tests in a thread of
+ * exactly this size), plus room for the error path.
+ */
+size_t cal_stack_bytes(const cal_limits *lim);
 
 /* A new program with the library loaded; lim NULL = defaults. */
 cal_prog *cal_prog_new(const cal_limits *lim, err_rec *err);

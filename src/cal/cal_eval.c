@@ -16,18 +16,41 @@
 #include <stdlib.h>
 #include <string.h>
 
+static void
+fault_vat(cal_state *st, int code, int file, int line, const char *fmt,
+	va_list ap)
+{
+	if (st->fault)
+		return;
+	st->fault = code;
+	st->fault_file = file;
+	st->fault_line = line;
+	vsnprintf(st->fault_msg, sizeof st->fault_msg, fmt, ap);
+}
+
 void
 cal_fault(cal_state *st, int code, const cal_node *n, const char *fmt, ...)
 {
 	va_list ap;
 
-	if (st->fault)
-		return;
-	st->fault = code;
-	st->fault_file = n != NULL ? n->file : -1;
-	st->fault_line = n != NULL ? n->line : 0;
 	va_start(ap, fmt);
-	vsnprintf(st->fault_msg, sizeof st->fault_msg, fmt, ap);
+	fault_vat(st, code, n != NULL ? n->file : -1, n != NULL ? n->line : 0,
+		fmt, ap);
+	va_end(ap);
+}
+
+/* A limit hit on entering a definition: located at the definition. */
+static __attribute__((noinline, cold, format(printf, 4, 5))) void
+fault_def(cal_state *st, const cal_def *d, const cal_node *n,
+	const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	if (d != NULL)
+		fault_vat(st, ERR_LIMIT, d->file, d->line, fmt, ap);
+	else
+		fault_vat(st, ERR_LIMIT, n->file, n->line, fmt, ap);
 	va_end(ap);
 }
 
@@ -37,22 +60,35 @@ compute_error(cal_state *st, const cal_node *n, const char *what, double x)
 	cal_fault(st, CAL_ERR_COMPUTE, n, "compute error: %s (%.6g)", what, x);
 }
 
-/* Enter a body of the given height; 0 when a limit stops evaluation. */
+/*
+ * Enter a body of the given height and node count (d its definition, NULL
+ * for an argument, whose nodes its caller's count includes); 0 when a
+ * limit stops evaluation.
+ */
 static int
-enter(cal_state *st, const cal_node *n, int height, const char *name)
+enter(cal_state *st, const cal_node *n, const cal_def *d, int height,
+	long size)
 {
-	if (st->depth >= st->prog->lim.max_call_depth) {
-		cal_fault(st, ERR_LIMIT, n, "recursion too deep in '%s' (more than "
-			"%d nested calls)", name, st->prog->lim.max_call_depth);
+	const cal_limits *lim = &st->prog->lim;
+	const char *name = d != NULL ? st->prog->syms[d->sym].name : "argument";
+
+	if (st->depth >= lim->max_call_depth) {
+		fault_def(st, d, n, "recursion too deep in '%s' (more than %d "
+			"nested calls)", name, lim->max_call_depth);
 		return 0;
 	}
-	if (st->frames + height > st->prog->lim.max_eval_frames) {
-		cal_fault(st, ERR_LIMIT, n, "evaluation nested too deeply in '%s'",
-			name);
+	if (st->frames + height > lim->max_eval_frames) {
+		fault_def(st, d, n, "evaluation nested too deeply in '%s'", name);
+		return 0;
+	}
+	if (size > lim->max_eval_work - st->work) {
+		fault_def(st, d, n, "evaluation budget exceeded in '%s' (more than "
+			"%ld operations in one evaluation)", name, lim->max_eval_work);
 		return 0;
 	}
 	st->depth++;
 	st->frames += height;
+	st->work += size;
 	return 1;
 }
 
@@ -77,7 +113,7 @@ eval_var(cal_state *st, const cal_node *n)
 			st->prog->syms[d->sym].name);
 		return 0.0;
 	}
-	if (!enter(st, n, d->height, st->prog->syms[d->sym].name))
+	if (!enter(st, n, d, d->height, d->size))
 		return 0.0;
 	c->stamp = st->clock + 1;
 	st->stats.var_evals++;
@@ -97,7 +133,7 @@ force(cal_state *st, const cal_frame *fr, int i, const cal_node *n)
 
 	if (st->fault)
 		return 0.0;
-	if (!enter(st, n, a->height, "argument"))
+	if (!enter(st, n, NULL, a->height, 0))
 		return 0.0;
 	v = cal_eval(st, fr->caller, a);
 	leave(st, a->height);
@@ -118,7 +154,7 @@ call_user(cal_state *st, const cal_frame *fr, const cal_node *n)
 	if (st->fault)
 		return 0.0;
 	if (base + (size_t)np > st->cap) {
-		cal_fault(st, ERR_LIMIT, n, "recursion too deep in '%s'",
+		fault_def(st, d, n, "recursion too deep in '%s'",
 			st->prog->syms[d->sym].name);
 		return 0.0;
 	}
@@ -135,7 +171,7 @@ call_user(cal_state *st, const cal_frame *fr, const cal_node *n)
 			f.done[i] = 0;
 		}
 	}
-	if (!enter(st, n, d->height, st->prog->syms[d->sym].name)) {
+	if (!enter(st, n, d, d->height, d->size)) {
 		st->sp = base;
 		return 0.0;
 	}
@@ -458,6 +494,17 @@ cal_state_stats(const cal_state *st, cal_stats *out)
 	*out = st->stats;
 }
 
+/* Ready for a top-level evaluation: no fault, nothing in use. */
+void
+cal_state_reset(cal_state *st)
+{
+	st->fault = 0;
+	st->depth = 0;
+	st->frames = 0;
+	st->work = 0;
+	st->sp = 0;
+}
+
 /* Turn the outcome of one top-level evaluation into a status. */
 int
 cal_state_result(cal_state *st, double v, double *result, err_rec *err)
@@ -466,6 +513,7 @@ cal_state_result(cal_state *st, double v, double *result, err_rec *err)
 
 	st->depth = 0;
 	st->frames = 0;
+	st->work = 0;
 	st->sp = 0;
 	if (code == 0 && !isfinite(v)) {
 		code = CAL_ERR_COMPUTE;
@@ -513,6 +561,7 @@ cal_call(cal_state *st, int fn, const double *args, int nargs, double *result,
 	f.done = st->done;
 	st->depth = 1;
 	st->frames = d->height;
+	st->work = d->size;
 	st->stats.calls++;
 	return cal_state_result(st, cal_eval(st, &f, d->body), result, err);
 }
@@ -569,6 +618,7 @@ cal_eval_expr(const cal_prog *prog, cal_state *st, const char *text,
 	}
 	/* an expression has no parameters; cap its height like a body's */
 	st->frames = cal_node_height(n);
+	st->work = cal_node_count(n);
 	rc = cal_state_result(st, cal_eval(st, NULL, n), result, err);
 	cal_node_free(NULL, n);
 	return rc;

@@ -73,6 +73,7 @@ typedef struct cal_def {
 	cal_node *body;
 	/* filled by link */
 	int height;            /* body height, for the evaluation budget */
+	long size;             /* body nodes, for the work budget */
 	int ray_dep;           /* depends on externals or arg() */
 	const cal_node *bad;   /* a reachable reference error, or NULL */
 	uint64_t strict;       /* parameters every evaluation of the body uses */
@@ -128,6 +129,7 @@ struct cal_state {
 	size_t sp, cap;
 	int depth;
 	long frames;
+	long work;                 /* nodes this top-level evaluation may visit */
 	const double *args;
 	int nargs;
 	int fault;                 /* status of the first error, 0 when none */
@@ -160,15 +162,37 @@ int cal_parse_expr(const cal_prog *prog, const char *text, size_t len,
 	cal_node **out, err_rec *err);
 cal_node *cal_node_new(long *count, long max, int op, int nkid);
 
+/*
+ * A bound on the C stack of one expression level: cal_eval's frame plus
+ * the largest helper between two levels (call_user, force, eval_builtin).
+ * gcc -fstack-usage gives 128 bytes at -O2, 208 at -O0 and 288 under
+ * ASan at -O1 on x86-64; test_cal's stack test proves the bound at the
+ * limits.
+ */
+#if defined(__SANITIZE_ADDRESS__)
+#define CAL_FRAME_BYTES 768
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CAL_FRAME_BYTES 768
+#endif
+#endif
+#ifndef CAL_FRAME_BYTES
+#define CAL_FRAME_BYTES 256
+#endif
+/* The error path (vsnprintf) and the entry functions, once per evaluation. */
+#define CAL_STACK_SLACK (64u << 10)
+
 /* cal_link.c */
 int cal_resolve(const cal_prog *prog, cal_node *n, cal_prog *wprog);
 int cal_node_height(cal_node *n);
+long cal_node_count(const cal_node *n);
 const cal_node *cal_find_bad(const cal_prog *prog, const cal_node *n);
 
 /* cal_eval.c */
 double cal_eval(cal_state *st, const cal_frame *fr, const cal_node *n);
 void cal_fault(cal_state *st, int code, const cal_node *n, const char *fmt, ...)
 	__attribute__((format(printf, 4, 5)));
+void cal_state_reset(cal_state *st);
 int cal_state_result(cal_state *st, double v, double *result, err_rec *err);
 int cal_state_alloc(cal_state *st, const cal_prog *prog, err_rec *err);
 void cal_state_release(cal_state *st);

@@ -123,6 +123,17 @@ cal_resolve(const cal_prog *prog, cal_node *n, cal_prog *wprog)
 	return ERR_OK;
 }
 
+long
+cal_node_count(const cal_node *n)
+{
+	long count = 1;
+	int i;
+
+	for (i = 0; i < n->nkid; i++)
+		count += cal_node_count(n->kid[i]);
+	return count;
+}
+
 int
 cal_node_height(cal_node *n)
 {
@@ -564,10 +575,8 @@ fold(cal_prog *prog, cal_state *scratch, cal_node *n)
 	if (n->op != CAL_OP_CONST && fixed(prog, n)) {
 		double v;
 
-		scratch->fault = 0;
-		scratch->depth = 0;
-		scratch->frames = 0;
-		scratch->sp = 0;
+		cal_state_reset(scratch);
+		scratch->work = cal_node_count(n);
 		cal_state_new_ray(scratch);
 		v = cal_eval(scratch, NULL, n);
 		if (scratch->fault == 0 && v - v == 0) {
@@ -619,8 +628,10 @@ cal_prog_link(cal_prog *prog, err_rec *err)
 	}
 	inline_small(prog);
 	strictness(prog);
-	for (d = 0; d < prog->ndefs; d++)
+	for (d = 0; d < prog->ndefs; d++) {
 		prog->defs[d].height = cal_node_height(prog->defs[d].body);
+		prog->defs[d].size = cal_node_count(prog->defs[d].body);
+	}
 	/* from here on evaluation works: fold with a scratch state */
 	prog->linked = 1;
 	rc = cal_state_alloc(&scratch, prog, err);
@@ -631,7 +642,9 @@ cal_prog_link(cal_prog *prog, err_rec *err)
 	for (d = 0; d < prog->ndefs; d++)
 		prog->defs[d].body = fold(prog, &scratch, prog->defs[d].body);
 	cal_state_release(&scratch);
-	for (d = 0; d < prog->ndefs; d++)
+	for (d = 0; d < prog->ndefs; d++) {
 		prog->defs[d].height = cal_node_height(prog->defs[d].body);
+		prog->defs[d].size = cal_node_count(prog->defs[d].body);
+	}
 	return ERR_OK;
 }

@@ -14,9 +14,22 @@ cal_limits_default(cal_limits *lim)
 	lim->max_depth = 1000;
 	lim->max_call_depth = 1024;
 	lim->max_eval_frames = 10000;
+	lim->max_eval_work = 10000000;
 	lim->max_name = 255;
 	lim->max_file_bytes = 32L << 20;
 	lim->max_nodes = 1000000;
+}
+
+size_t
+cal_stack_bytes(const cal_limits *lim)
+{
+	cal_limits d;
+
+	if (lim == NULL) {
+		cal_limits_default(&d);
+		lim = &d;
+	}
+	return (size_t)lim->max_eval_frames * CAL_FRAME_BYTES + CAL_STACK_SLACK;
 }
 
 static int

@@ -13,6 +13,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cal/cal.h"
+
 #define RT_MAX_THREADS 256
 
 void
@@ -675,6 +677,20 @@ worker(void *arg)
 	return NULL;
 }
 
+/*
+ * A worker's stack: the .cal evaluator's bound (cal_stack_bytes) plus the
+ * ray recursion, under 8 KiB a level (gcc -fstack-usage: rt_trace with its
+ * shaders inlined, ambient and direct, about 2 KiB at -O2) for -lr levels
+ * (no limit, -lr 0: 1000), and 1 MiB for the rest.
+ */
+static size_t
+rt_stack_bytes(const render_ctx *c)
+{
+	size_t levels = c->o.lr > 0 ? (size_t)c->o.lr + 1 : 1000;
+
+	return cal_stack_bytes(NULL) + levels * (8u << 10) + (1u << 20);
+}
+
 static double
 now_seconds(void)
 {
@@ -689,6 +705,7 @@ render_image(render_ctx *c, const render_view *v, int xres, int yres,
 	float *rgb, render_progress_fn progress, void *ud, err_rec *e)
 {
 	pthread_t tid[RT_MAX_THREADS];
+	pthread_attr_t attr;
 	int nthreads = c->o.threads, started = 0, i, rc;
 	double t0 = now_seconds();
 	job j;
@@ -717,16 +734,26 @@ render_image(render_ctx *c, const render_view *v, int xres, int yres,
 	j.ud = ud;
 	if (pthread_mutex_init(&j.lock, NULL) != 0)
 		return err_set(e, ERR_SYSTEM, "cannot create a mutex");
-	/* the calling thread works too; fewer threads only take longer */
-	for (i = 0; i < nthreads - 1; i++) {
-		if (pthread_create(&tid[i], NULL, worker, &j) != 0)
-			break;
-		started++;
+	/* Every worker gets a stack that holds a .cal evaluation at its limits
+	 * on top of the ray recursion, whatever the caller's stack (ulimit -s
+	 * sets the main thread's and the default for new ones); the caller
+	 * only waits.  Fewer threads than asked for only take longer. */
+	if (pthread_attr_init(&attr) != 0) {
+		pthread_mutex_destroy(&j.lock);
+		return err_set(e, ERR_SYSTEM, "cannot set up threads");
 	}
-	worker(&j);
+	if (pthread_attr_setstacksize(&attr, rt_stack_bytes(c)) == 0)
+		for (i = 0; i < nthreads; i++) {
+			if (pthread_create(&tid[i], &attr, worker, &j) != 0)
+				break;
+			started++;
+		}
+	pthread_attr_destroy(&attr);
 	for (i = 0; i < started; i++)
 		pthread_join(tid[i], NULL);
 	pthread_mutex_destroy(&j.lock);
+	if (started == 0)
+		return err_set(e, ERR_SYSTEM, "cannot start a rendering thread");
 	c->st.seconds += now_seconds() - t0;
 	return ERR_OK;
 }

@@ -403,8 +403,8 @@ print_smooth_tri(const char *mat, const char *name, long id, const grid *g,
 		printf("\t%.12g %.12g %.12g\n", v[k].x, v[k].y, v[k].z);
 }
 
-int
-main(int argc, char **argv)
+static int
+psurf_main(int argc, char **argv)
 {
 	const char *names[3] = { "x(s,t) expression", "y(s,t) expression",
 		"z(s,t) expression" };
@@ -496,4 +496,11 @@ fail:
 	free(pt);
 	tool_gen_free(&g);
 	return rc == ERR_OK ? tool_close_stdout(prog) : tool_fail(prog, &e);
+}
+
+/* The expressions are evaluated in a thread with a stack that holds them. */
+int
+main(int argc, char **argv)
+{
+	return tool_run_with_cal_stack(prog, psurf_main, argc, argv);
 }

@@ -126,8 +126,8 @@ print_smooth(const char *mat, const char *name, long i, const double *off,
 	    s->n0[0], s->n0[1], s->n1[0], s->n1[1]);
 }
 
-int
-main(int argc, char **argv)
+static int
+revolve_main(int argc, char **argv)
 {
 	const char *names[2] = { "z(t) expression", "r(t) expression" };
 	const char *params[1] = { "t" };
@@ -248,4 +248,11 @@ fail:
 	free(r);
 	tool_gen_free(&g);
 	return tool_fail(prog, &e);
+}
+
+/* The expressions are evaluated in a thread with a stack that holds them. */
+int
+main(int argc, char **argv)
+{
+	return tool_run_with_cal_stack(prog, revolve_main, argc, argv);
 }

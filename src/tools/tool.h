@@ -93,6 +93,15 @@ void tool_gen_free(tool_gen *g);
  * folder when unset or empty), then the suite's installed cal folder. */
 const char *tool_raypath(void);
 
+/*
+ * Run fn(argc, argv) in a thread whose stack holds a .cal evaluation at
+ * the default limits (cal_stack_bytes) plus a megabyte for the tool, so
+ * that the stack limit of the shell (ulimit -s) does not decide what .cal
+ * input works; return fn's exit status (2 when no thread can be made).
+ */
+int tool_run_with_cal_stack(const char *prog, int (*fn)(int, char **),
+	int argc, char **argv);
+
 /* Print a scene header comment: "# name args..." (argv[1] on), words
  * with blanks or shell characters quoted. */
 void tool_print_command(FILE *fp, const char *name, int argc, char **argv);

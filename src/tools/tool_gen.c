@@ -5,6 +5,7 @@
  */
 #include "tool.h"
 
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -163,4 +164,45 @@ tool_print_command(FILE *fp, const char *name, int argc, char **argv)
 			fputc('\'', fp);
 	}
 	fputc('\n', fp);
+}
+
+typedef struct run_job {
+	int (*fn)(int, char **);
+	int argc;
+	char **argv;
+	int status;
+} run_job;
+
+static void *
+run_thread(void *arg)
+{
+	run_job *j = arg;
+
+	j->status = j->fn(j->argc, j->argv);
+	return NULL;
+}
+
+int
+tool_run_with_cal_stack(const char *prog, int (*fn)(int, char **), int argc,
+	char **argv)
+{
+	run_job j = { fn, argc, argv, 2 };
+	pthread_attr_t attr;
+	pthread_t tid;
+	int rc;
+
+	if ((rc = pthread_attr_init(&attr)) != 0)
+		goto fail;
+	rc = pthread_attr_setstacksize(&attr, cal_stack_bytes(NULL) + (1u << 20));
+	if (rc == 0)
+		rc = pthread_create(&tid, &attr, run_thread, &j);
+	pthread_attr_destroy(&attr);
+	if (rc != 0)
+		goto fail;
+	pthread_join(tid, NULL);
+	return j.status;
+fail:
+	fprintf(stderr, "%s: cannot start a thread for evaluation: %s\n", prog,
+		strerror(rc));
+	return 2;
 }

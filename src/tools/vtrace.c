@@ -384,8 +384,8 @@ done:
 	return 0;
 }
 
-int
-main(int argc, char **argv)
+static int
+vtrace_main(int argc, char **argv)
 {
 	settings s;
 	int rc;
@@ -405,4 +405,11 @@ main(int argc, char **argv)
 	rc = s.rays ? ray_mode(&s) : render_picture(&s, argc, argv);
 	free(s.files);
 	return rc;
+}
+
+/* Linking folds constant .cal expressions: in a thread with the stack. */
+int
+main(int argc, char **argv)
+{
+	return tool_run_with_cal_stack(prog, vtrace_main, argc, argv);
 }

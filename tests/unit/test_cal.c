@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "base/num.h"
 #include "cal/cal.h"
@@ -704,6 +705,168 @@ test_stack_budget(void **unused)
 	assert_int_equal(pthread_join(t, NULL), 0);
 	pthread_attr_destroy(&attr);
 	assert_int_equal(status, ERR_LIMIT);
+}
+
+/*
+ * The work budget: each entered body counts its nodes.  f's body
+ * if(n, f(n-1) + f(n-1), 1) has 12 nodes (if, n, +, twice f(n-1) of 4,
+ * 1); f(k) makes 2^(k+1) - 1 calls and "f(k)" itself has 2 nodes, so it
+ * needs exactly 2 + 12 (2^(k+1) - 1) visits.
+ */
+static void
+test_work_budget(void **unused)
+{
+	const char *defs = "\n\nf(n) = if(n, f(n - 1) + f(n - 1), 1);\n";
+	long need = 2 + 12 * ((1L << 11) - 1);
+	cal_limits lim;
+	struct timespec t0, t1;
+	err_rec e;
+	cal_prog *p = build(defs, &e);
+	cal_state *s = cal_state_new(p, &e);
+	double secs, v;
+	int k;
+
+	(void)unused;
+	clock_gettime(CLOCK_MONOTONIC, &t0);
+	assert_int_equal(eval_status(p, s, "f(40)", &e), ERR_LIMIT);
+	clock_gettime(CLOCK_MONOTONIC, &t1);
+	secs = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec -
+		t0.tv_nsec);
+	assert_true(secs < 2.0);
+	assert_non_null(strstr(e.msg, "evaluation budget exceeded in 'f'"));
+	assert_string_equal(e.file, "test.cal");
+	assert_int_equal(e.line, 3);     /* the definition, not the call */
+	assert_close(eval_ok(p, s, "f(10)"), 1024, 0, 0);
+	cal_state_free(s);
+	cal_prog_free(p);
+
+	/* the closed form, at the budget and one below */
+	for (k = 0; k < 2; k++) {
+		cal_prog *q;
+		cal_state *t;
+
+		cal_limits_default(&lim);
+		lim.max_eval_work = need - k;
+		q = cal_prog_new(&lim, &e);
+		assert_non_null(q);
+		assert_int_equal(cal_prog_load_string(q, "w.cal", defs, &e), ERR_OK);
+		assert_int_equal(cal_prog_link(q, &e), ERR_OK);
+		t = cal_state_new(q, &e);
+		v = 0;
+		assert_int_equal(cal_eval_expr(q, t, "f(10)", &v, &e),
+			k == 0 ? ERR_OK : ERR_LIMIT);
+		if (k == 0)
+			assert_close(v, 1024, 0, 0);
+		/* the budget is per evaluation: the next one starts afresh */
+		assert_int_equal(cal_eval_expr(q, t, "f(9)", &v, &e), ERR_OK);
+		assert_close(v, 512, 0, 0);
+		cal_state_free(t);
+		cal_prog_free(q);
+	}
+}
+
+/*
+ * cal_stack_bytes is enough: programs of several shapes evaluated at the
+ * deepest n the frame budget allows, in a thread whose stack is exactly
+ * cal_stack_bytes (an overflow would hit the guard page and crash the
+ * test).  The call depth limit is lifted so the frame budget decides.
+ */
+typedef struct stack_case {
+	const char *defs;
+	const char *fn;
+	long deepest;          /* found by the job: the last n that worked */
+	int status;
+} stack_case;
+
+static void *
+stack_job(void *arg)
+{
+	stack_case *c = arg;
+	cal_limits lim;
+	err_rec e;
+	cal_prog *p;
+	cal_state *s;
+	int fn, rc = ERR_OK;
+	long n;
+
+	cal_limits_default(&lim);
+	lim.max_call_depth = 100000;
+	c->status = -10;
+	p = cal_prog_new(&lim, &e);
+	if (p == NULL || cal_prog_load_string(p, "stack.cal", c->defs, &e) < 0 ||
+	    cal_prog_link(p, &e) < 0 || (s = cal_state_new(p, &e)) == NULL) {
+		cal_prog_free(p);
+		return NULL;
+	}
+	fn = cal_prog_function(p, c->fn, 1, &e);
+	/* grow n until the frame budget refuses it */
+	for (n = 1; fn >= 0 && n < 100000; n += 1 + n / 64) {
+		double x = (double)n, v;
+
+		rc = cal_call(s, fn, &x, 1, &v, &e);
+		if (rc != ERR_OK)
+			break;
+		c->deepest = n;
+	}
+	/* then every n up to the refused one, so the deepest legal one ran */
+	for (n = c->deepest + 1; rc == ERR_LIMIT && n < 100000; n++) {
+		double x = (double)n, v;
+
+		if ((rc = cal_call(s, fn, &x, 1, &v, &e)) != ERR_OK)
+			break;
+		c->deepest = n;
+		rc = ERR_LIMIT;
+	}
+	c->status = rc == ERR_LIMIT && strstr(e.msg, "nested too deeply") ?
+		ERR_LIMIT : -11;
+	cal_state_free(s);
+	cal_prog_free(p);
+	return NULL;
+}
+
+static void
+test_stack_bound(void **unused)
+{
+	static char nest[800], builtin[800];
+	stack_case cases[] = {
+		{ nest, "f", 0, 0 },
+		{ builtin, "g", 0, 0 },
+		{ "h(n) = if(n, 1 + h(n - 1), 0);", "h", 0, 0 },
+		/* a lazy argument forced through every level at the bottom */
+		{ "l(n) = m(n, n);\nm(n, a) = if(n, m(n - 1, a), a);", "l", 0, 0 },
+		{ "k(n) = if(n, sqrt(1 + k(n - 1)), 1);", "k", 0, 0 },
+	};
+	size_t bytes = cal_stack_bytes(NULL);
+	int i;
+
+	(void)unused;
+	strcpy(nest, "f(n) = if(n, ");
+	strcpy(builtin, "g(n) = if(n, ");
+	for (i = 0; i < 60; i++) {
+		strcat(nest, "(1+");
+		strcat(builtin, "max(1, ");
+	}
+	strcat(nest, "f(n - 1)");
+	strcat(builtin, "g(n - 1)");
+	for (i = 0; i < 60; i++) {
+		strcat(nest, ")");
+		strcat(builtin, ")");
+	}
+	strcat(nest, ", 0);");
+	strcat(builtin, ", 0);");
+	for (i = 0; i < (int)N(cases); i++) {
+		pthread_attr_t attr;
+		pthread_t t;
+
+		assert_int_equal(pthread_attr_init(&attr), 0);
+		assert_int_equal(pthread_attr_setstacksize(&attr, bytes), 0);
+		assert_int_equal(pthread_create(&t, &attr, stack_job, &cases[i]), 0);
+		assert_int_equal(pthread_join(t, NULL), 0);
+		pthread_attr_destroy(&attr);
+		assert_int_equal(cases[i].status, ERR_LIMIT);
+		/* the frame budget, not something else, ended it */
+		assert_true(cases[i].deepest > 100);
+	}
 }
 
 /* ---- caching --------------------------------------------------------- */
@@ -1588,6 +1751,8 @@ main(void)
 		cmocka_unit_test(test_args),
 		cmocka_unit_test(test_recursion),
 		cmocka_unit_test(test_stack_budget),
+		cmocka_unit_test(test_work_budget),
+		cmocka_unit_test(test_stack_bound),
 		cmocka_unit_test(test_caching),
 		cmocka_unit_test(test_constant_ray_param),
 		cmocka_unit_test(test_extra_argument_warning),
