@@ -594,6 +594,23 @@ stats_add(render_stats *a, const render_stats *b)
 	a->glossy += b->glossy;
 	a->ambient += b->ambient;
 	a->func_errors += b->func_errors;
+	a->func_error_pixels += b->func_error_pixels;
+}
+
+const err_rec *
+render_func_error(const render_ctx *c)
+{
+	return c->func_failed ? &c->func_err : NULL;
+}
+
+/* Keep a thread's first fatal function error as the context's first. */
+static void
+keep_func_error(render_ctx *c, const rt_thread *t)
+{
+	if (t->func_failed && !c->func_failed) {
+		c->func_err = t->func_err;
+		c->func_failed = 1;
+	}
 }
 
 /* ---- the pixel loop ------------------------------------------------------ */
@@ -618,6 +635,7 @@ render_pixel(rt_thread *t, const job *j, int x, int y)
 	double sum[3] = { 0, 0, 0 };
 	float *px = j->rgb + 3 * ((size_t)y * (size_t)j->xres + (size_t)x);
 
+	t->pixel_failed = 0;
 	rt_rng_seed(&t->rng, (uint64_t)c->o.seed,
 		(uint64_t)y * (uint64_t)j->xres + (uint64_t)x);
 	for (s = 0; s < ns; s++) {
@@ -640,6 +658,8 @@ render_pixel(rt_thread *t, const job *j, int x, int y)
 		sum[1] += rgb[1];
 		sum[2] += rgb[2];
 	}
+	if (t->pixel_failed)
+		t->st.func_error_pixels++;
 	px[0] = (float)(sum[0] / ns);
 	px[1] = (float)(sum[1] / ns);
 	px[2] = (float)(sum[2] / ns);
@@ -655,15 +675,22 @@ worker(void *arg)
 	t.c = j->c;
 	t.func_state = rt_func_thread_new(j->c);
 	for (;;) {
-		int y, x;
+		int y, x, stop = !j->c->o.keep_going;
 
 		pthread_mutex_lock(&j->lock);
-		y = j->next_row++;
+		y = j->failed ? j->yres : j->next_row++;
 		pthread_mutex_unlock(&j->lock);
 		if (y >= j->yres)
 			break;
-		for (x = 0; x < j->xres; x++)
+		for (x = 0; x < j->xres && !(stop && t.func_failed); x++)
 			render_pixel(&t, j, x, y);
+		if (stop && t.func_failed) {
+			/* a function error ends the picture: no more rows */
+			pthread_mutex_lock(&j->lock);
+			j->failed = 1;
+			pthread_mutex_unlock(&j->lock);
+			break;
+		}
 		pthread_mutex_lock(&j->lock);
 		j->rows_done++;
 		if (j->progress)
@@ -673,6 +700,7 @@ worker(void *arg)
 	rt_func_thread_free(t.func_state);
 	pthread_mutex_lock(&j->lock);
 	stats_add(&j->c->st, &t.st);
+	keep_func_error(j->c, &t);
 	pthread_mutex_unlock(&j->lock);
 	return NULL;
 }
@@ -754,6 +782,11 @@ render_image(render_ctx *c, const render_view *v, int xres, int yres,
 	pthread_mutex_destroy(&j.lock);
 	if (started == 0)
 		return err_set(e, ERR_SYSTEM, "cannot start a rendering thread");
+	if (j.failed) {
+		if (e != NULL)
+			*e = c->func_err;
+		return c->func_err.code;
+	}
 	c->st.seconds += now_seconds() - t0;
 	return ERR_OK;
 }
@@ -773,6 +806,14 @@ render_ray(render_ctx *c, vec3 org, vec3 dir, unsigned long seed,
 	t.st.primary++;
 	rt_trace(&t, org, dir, 0, 1.0, 0, 0, -1, rgb);
 	rt_func_thread_free(t.func_state);
+	if (t.pixel_failed)
+		t.st.func_error_pixels++;
 	stats_add(&c->st, &t.st);
+	keep_func_error(c, &t);
+	if (t.func_failed && !c->o.keep_going) {
+		if (e != NULL)
+			*e = t.func_err;
+		return t.func_err.code;
+	}
 	return ERR_OK;
 }

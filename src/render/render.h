@@ -28,7 +28,12 @@
  *   BRTDfunc          times C); BRTDfunc: |cos| (f_r, f_g, f_b), light from
  *                     behind too, mirror and straight-through rays with the
  *                     rrefl.. and rtrns.. expressions.  Function values
- *                     <= 1e-6 are dropped, compute errors skip the sample.
+ *                     <= 1e-6 are dropped, compute errors (a math domain
+ *                     error) skip the sample, as in Radiance.  Any other
+ *                     function error (recursion, the work budget, an
+ *                     undefined name) stops render_image with that error
+ *                     unless keep_going is set; then the sample is
+ *                     skipped and the pixel counted.
  *
  * Direct light: every sphere, polygon, ring and cylinder with a light (or
  * glow with radius > 0) material, and every distant source, with shadow
@@ -120,6 +125,9 @@ typedef struct render_opts {
 	int simulate_all;       /* -simulate all: no scene analysis, every
 	                           shadow ray traced (for comparisons) */
 	const char *raypath;    /* folders searched for function files */
+	int keep_going;         /* -keep-going: a function error other than a
+	                           compute error skips the sample instead of
+	                           stopping the picture */
 } render_opts;
 
 /* -s 1 -n 1 -ab 0 -ad 64 -av 0 0 0 -st .15 -ls 4 -lr 7 -lw 1e-4 -seed 0,
@@ -134,6 +142,8 @@ typedef struct render_stats {
 	unsigned long long glossy;      /* sampled glossy rays */
 	unsigned long long ambient;     /* diffuse interreflection rays */
 	unsigned long long func_errors; /* function samples skipped */
+	unsigned long long func_error_pixels; /* pixels with a function error
+	                                   other than a compute error */
 	double seconds;                 /* wall time of render_image */
 } render_stats;
 
@@ -173,6 +183,10 @@ int render_rays_write(FILE *out, const char *name, const double *rgb,
 	size_t n, err_rec *e);
 
 void render_get_stats(const render_ctx *c, render_stats *st);
+
+/* The first function error other than a compute error met so far (with
+ * keep_going, where it did not stop the picture), or NULL. */
+const err_rec *render_func_error(const render_ctx *c);
 
 /* What the scene analysis switched off, one sentence a line. */
 int render_plan_count(const render_ctx *c);

@@ -301,6 +301,27 @@ rt_func_thread_free(void *state)
 	free(ft);
 }
 
+/*
+ * A failed evaluation: a compute error skips the sample (the caller counts
+ * it); any other error marks the pixel and the first is kept, with the
+ * material named, for render_image to stop on (or, with keep_going, to
+ * report).
+ */
+static int
+func_failure(rt_thread *t, const rt_mat *m, err_rec *e)
+{
+	if (e->code == CAL_ERR_COMPUTE)
+		return -1;
+	t->pixel_failed = 1;
+	if (!t->func_failed) {
+		t->func_err = *e;
+		err_prefix(&t->func_err, "%s '%s'", scene_kind_name(m->def->kind),
+			m->def->name);
+		t->func_failed = 1;
+	}
+	return -1;
+}
+
 static cal_state *
 state_of(rt_thread *t, const rt_mat *m, int shadow)
 {
@@ -367,7 +388,7 @@ rt_func_brdf(rt_thread *t, const rt_mat *m, vec3 l, double omega,
 			f[i] = f[fn->same[i]];
 		else if (fn->fn[i] >= 0 &&
 		    cal_call(st, fn->fn[i], args, 4, &f[i], &e) != ERR_OK)
-			return -1;
+			return func_failure(t, m, &e);
 	}
 	return 0;
 }
@@ -389,7 +410,7 @@ rt_func_coef(rt_thread *t, const rt_mat *m, int shadow, int which,
 
 		if (h >= 0 && cal_eval_var(st, h, &c[i], &e) != ERR_OK) {
 			c[0] = c[1] = c[2] = 0;
-			return -1;
+			return func_failure(t, m, &e);
 		}
 	}
 	return 0;
@@ -412,7 +433,7 @@ rt_func_vector(rt_thread *t, const rt_mat *m, const rt_func_ray *r,
 
 		if (fn->coef[i] >= 0 &&
 		    cal_eval_var(st, fn->coef[i], &v[i], &e) != ERR_OK)
-			return -1;
+			return func_failure(t, m, &e);
 	}
 	*out = v3(v[0], v[1], v[2]);
 	if (fn->has_xf)

@@ -180,6 +180,8 @@ struct render_ctx {
 	char *warn[RT_PLAN_MAX];
 	int nwarn;
 	render_stats st;
+	err_rec func_err;       /* the first fatal function error */
+	int func_failed;        /* func_err is set */
 };
 
 /* Per-thread tracing state. */
@@ -188,6 +190,9 @@ typedef struct rt_thread {
 	rt_rng rng;
 	render_stats st;
 	void *func_state;
+	int func_failed;        /* a function error other than a compute error */
+	int pixel_failed;       /* ... in the pixel being rendered */
+	err_rec func_err;       /* the first of them */
 } rt_thread;
 
 void rt_trace(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,

@@ -159,6 +159,10 @@ parse_args(settings *s, int argc, char **argv)
 		{ .name = "-rays", .kind = TOOL_FLAG, .dest = &s->rays,
 		  .help = "Ray mode: rays 'ox oy oz dx dy dz' on standard input, "
 		  "one 'r g b' radiance a line out." },
+		{ .name = "-keep-going", .kind = TOOL_FLAG,
+		  .dest = &s->ro.keep_going, .help = "A failing function material "
+		  "skips samples instead of stopping; report the pixels "
+		  "affected." },
 		{ .name = "-stats", .kind = TOOL_FLAG, .dest = &s->stats,
 		  .help = "Print rays by kind, what was switched off, and the "
 		  "time." },
@@ -350,6 +354,15 @@ render_picture(settings *sp, int argc, char **argv)
 		goto done;
 	if (s.stats)
 		print_stats(c, &s);
+	if (render_func_error(c) != NULL) {
+		render_stats st;
+
+		render_get_stats(c, &st);
+		fprintf(stderr, "%s: -keep-going: %llu of %ld pixels had function "
+			"errors, the first:\n", prog, st.func_error_pixels,
+			(long)s.xres * s.yres);
+		err_print(stderr, prog, render_func_error(c));
+	}
 
 	cmd = command_line(argc, argv);
 	if (cmd == NULL) {

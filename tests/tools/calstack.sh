@@ -54,4 +54,37 @@ grep -q "exp.cal:3: .*evaluation budget exceeded in 'g'" err ||
 t1=$(now)
 [ $((t1 - t0)) -lt 10 ] || fail "revolve and psurf took $((t1 - t0)) s"
 
+# vtrace: a failing function material is an error with its location and
+# no picture, a budget hit as much as infinite recursion or a chain
+# deeper than the call limit; -keep-going makes the picture and says how
+# many pixels were affected
+printf 'loop(x) = loop(x);\nchain(n) = if(n, 1 + chain(n - 1), 0);\n' > more.cal
+printf 'brdf2(lx, ly, lz) = loop(lx);\nbrdf3(lx, ly, lz) = chain(5000);\n' >> more.cal
+sed 's/brdf exp.cal/brdf2 more.cal/' exp.rad > loop.rad
+sed 's/brdf exp.cal/brdf3 more.cal/' exp.rad > chain.rad
+for f in exp loop chain; do
+	case $f in
+	exp) want="exp.cal:3: plasfunc 'paint': evaluation budget exceeded in 'g'" ;;
+	loop) want="more.cal:1: plasfunc 'paint': recursion too deep in 'loop'" ;;
+	chain) want="more.cal:2: plasfunc 'paint': recursion too deep in 'chain'" ;;
+	esac
+	t0=$(now)
+	vtrace $view -x 64 -y 64 -o $f.hdr $f.rad 2> err; st=$?
+	t1=$(now)
+	[ $st -eq 1 ] || fail "vtrace $f: exit $st"
+	grep -q "$want" err || fail "vtrace $f: $(cat err)"
+	[ ! -e $f.hdr ] || fail "vtrace $f: wrote a picture"
+	[ $((t1 - t0)) -lt 5 ] || fail "vtrace $f: took $((t1 - t0)) s"
+	ls -a | grep -q '\.tmp$' && fail "vtrace $f: temporary left"
+done
+vtrace $view -x 8 -y 8 -keep-going -o kg.hdr loop.rad 2> err ||
+	fail "vtrace -keep-going: $(cat err)"
+[ -s kg.hdr ] || fail "vtrace -keep-going wrote no picture"
+# the ball covers some of the 64 pixels, not all
+n=$(sed -n 's/.*-keep-going: \([0-9]*\) of 64 pixels had function errors.*/\1/p' err)
+[ "${n:-0}" -gt 0 ] && [ "${n:-0}" -lt 64 ] ||
+	fail "vtrace -keep-going: pixel count '$n': $(cat err)"
+grep -q "more.cal:1: plasfunc 'paint': recursion too deep" err ||
+	fail "vtrace -keep-going: no first error: $(cat err)"
+
 [ $fails -eq 0 ] || { echo "$fails failures"; exit 1; }

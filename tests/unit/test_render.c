@@ -1197,6 +1197,81 @@ test_texfunc_shared(void **state)
 	teardown(&f);
 }
 
+/*
+ * A function error other than a compute error stops render_image with the
+ * definition's file:line; with keep_going the picture is made and every
+ * pixel that met the error is counted (here all: the floor fills the view).
+ */
+static void
+test_func_error_stops(void **state)
+{
+	static const char cal[] = "{ doubling recursion }\n"
+		"g(n) = if(n, g(n - 1) + g(n - 1), 1);\n"
+		"boom(lx, ly, lz, om) = 1e-3 * g(40);\n"
+		"loop(lx, ly, lz, om) = loop(lx, ly, lz, om);\n";
+	static const char *const fns[2] = { "boom", "loop" };
+	static const char *const msgs[2] = { "evaluation budget exceeded in 'g'",
+		"recursion too deep in 'loop'" };
+	static const long lines[2] = { 2, 4 };
+	char path[160], text[600];
+	render_opts o;
+	render_view v;
+	render_stats st;
+	float rgb[3 * 4 * 4];
+	err_rec e;
+	FILE *fp;
+	int k, keep;
+
+	(void)state;
+	write_cal();
+	snprintf(path, sizeof path, "%s/boom.cal", cal_dir);
+	fp = fopen(path, "w");
+	assert_non_null(fp);
+	fputs(cal, fp);
+	fclose(fp);
+	render_view_default(&v);
+	v.vp = v3(0, 0, 3);
+	v.vd = v3(0, 0, -1);
+	v.vu = v3(0, 1, 0);
+	for (k = 0; k < 2; k++)
+		for (keep = 0; keep < 2; keep++) {
+			fixture f;
+			int rc;
+
+			render_opts_default(&o);
+			o.raypath = cal_dir;
+			o.threads = 2;
+			o.keep_going = keep;
+			snprintf(text, sizeof text, "void plasfunc mat 2 %s boom.cal "
+				"0 4 .6 .15 .1 .08\n"
+				"mat polygon floor 0 0 12 -10 -10 0 10 -10 0 10 10 0 "
+				"-10 10 0\n"
+				"void light sun 0 0 3 1000 1000 1000\n"
+				"sun source s 0 0 4 0 -0.6 0.8 1\n", fns[k]);
+			setup(&f, text, &o);
+			err_clear(&e);
+			rc = render_image(f.c, &v, 4, 4, rgb, NULL, NULL, &e);
+			render_get_stats(f.c, &st);
+			if (!keep) {
+				assert_int_equal(rc, ERR_LIMIT);
+				assert_int_equal(e.line, lines[k]);
+				assert_non_null(strstr(e.file, "boom.cal"));
+				assert_non_null(strstr(e.msg, msgs[k]));
+				assert_non_null(strstr(e.msg, "plasfunc 'mat'"));
+				/* it stopped: at most a row per thread was started */
+				assert_true(st.primary <= 2 * 4);
+			} else {
+				assert_int_equal(rc, ERR_OK);
+				assert_int_equal(st.func_error_pixels, 16);
+				assert_non_null(render_func_error(f.c));
+				assert_int_equal(render_func_error(f.c)->line, lines[k]);
+			}
+			teardown(&f);
+		}
+	unlink(path);
+	remove_cal();
+}
+
 /* What a texture may and may not be, with file and line. */
 static void
 test_texfunc_errors(void **state)
@@ -1340,6 +1415,7 @@ main(void)
 		cmocka_unit_test(test_texture_no_widening),
 		cmocka_unit_test(test_texfunc_shared),
 		cmocka_unit_test(test_texfunc_errors),
+		cmocka_unit_test(test_func_error_stops),
 		cmocka_unit_test(test_setup_errors),
 		cmocka_unit_test(test_plan),
 		cmocka_unit_test(test_simulate_all),
