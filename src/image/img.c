@@ -6,6 +6,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -25,6 +26,27 @@ img_check_size(long width, long height, const char *name, err_rec *e)
 			"picture size %ld x %ld exceeds the limit of %d per side "
 			"and %ld pixels", width, height, IMG_MAX_DIM,
 			(long)IMG_MAX_PIXELS);
+	return ERR_OK;
+}
+
+long
+img_file_bytes(int fd)
+{
+	struct stat st;
+
+	if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size < 0)
+		return -1;
+	return st.st_size > LONG_MAX ? LONG_MAX : (long)st.st_size;
+}
+
+int
+img_check_room(long width, long height, double need, long have,
+	const char *name, err_rec *e)
+{
+	if (have >= 0 && need > (double)have)
+		return err_set_at(e, ERR_INPUT, name, 0, "picture size %ld x %ld "
+			"needs at least %.0f bytes of data, the file has %ld", width,
+			height, need, have);
 	return ERR_OK;
 }
 

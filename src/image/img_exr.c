@@ -327,6 +327,11 @@ read_exr(exr_io *io, const char *name, img_image *im, char **text,
 	if ((rc = img_check_size(w < 0 ? 0 : (long)w, h < 0 ? 0 : (long)h, name,
 		e)) != ERR_OK)
 		goto done;
+	/* Not even DWA on a flat picture packs 16384 pixels into a byte; a
+	 * file that would have to is refused before anything is allocated. */
+	if ((rc = img_check_room((long)w, (long)h, (double)w * (double)h /
+		16384.0, img_file_bytes(io->fd), name, e)) != ERR_OK)
+		goto done;
 	for (i = 0; i < chl->num_channels; i++) {
 		const exr_attr_chlist_entry_t *ce = &chl->entries[i];
 		int idx = channel_index(ce->name.str);

@@ -431,6 +431,11 @@ read_resolution(hdr_reader *r, long *width, long *height)
 	}
 	if (parse_dim(tok[1], height) != 0 || parse_dim(tok[3], width) != 0)
 		goto bad;
+	/* the numbers as written: parse_dim saturates huge ones */
+	if (*width > IMG_MAX_DIM || *height > IMG_MAX_DIM)
+		return err_set_at(r->e, ERR_LIMIT, r->name, r->lineno, "picture "
+			"size %.20s x %.20s exceeds the limit of %d per side",
+			tok[3], tok[1], IMG_MAX_DIM);
 	return img_check_size(*width, *height, r->name, r->e);
 bad:
 	return err_set_at(r->e, ERR_INPUT, r->name, r->lineno,

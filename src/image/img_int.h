@@ -31,6 +31,20 @@ const char *img_software(const img_write_opts *opts);
 /* Pixel count or storage size of a w x h picture after checking the caps. */
 int img_check_size(long width, long height, const char *name, err_rec *e);
 
+/*
+ * Size of the open file fd in bytes, or -1 when it is not a regular file
+ * (a pipe): what a reader bounds its memory by.
+ */
+long img_file_bytes(int fd);
+
+/*
+ * Refuse a w x h picture whose data needs at least need bytes of a file of
+ * have bytes (have < 0: unknown, nothing refused), so that a short file
+ * cannot make a reader allocate what its header declares.
+ */
+int img_check_room(long width, long height, double need, long have,
+	const char *name, err_rec *e);
+
 void img_info_reset(img_read_info *info, enum img_format format);
 
 #endif

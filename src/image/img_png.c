@@ -59,6 +59,74 @@ flush_data(png_structp png)
 	}
 }
 
+/* Reading through stdio ourselves, so a short file says so. */
+static void
+read_data(png_structp png, png_bytep data, size_t len)
+{
+	png_io *io = png_get_io_ptr(png);
+	if (fread(data, 1, len, io->fp) != len) {
+		if (ferror(io->fp)) {
+			io->io_errno = errno != 0 ? errno : EIO;
+			png_error(png, "read error");
+		}
+		png_error(png, "the file ends early");
+	}
+}
+
+/*
+ * Walk the chunk headers of a regular file (fp after the signature, size
+ * its length) and refuse a chunk that runs past the end: libpng allocates
+ * an ancillary chunk's declared length before reading it.  Leaves fp after
+ * the signature again.
+ */
+static int
+png_check_chunks(FILE *fp, long size, const char *path, err_rec *e)
+{
+	long at = 8;
+
+	while (at < size) {
+		unsigned char h[8];
+		unsigned long len;
+		char name[5];
+		int i;
+
+		if (size - at < 8 || fread(h, 1, 8, fp) != 8)
+			break;          /* libpng reports the short chunk */
+		len = (unsigned long)h[0] << 24 | (unsigned long)h[1] << 16 |
+			(unsigned long)h[2] << 8 | h[3];
+		for (i = 0; i < 4; i++)
+			name[i] = h[4 + i] >= 'A' && h[4 + i] <= 'z' ? (char)h[4 + i]
+				: '?';
+		name[4] = '\0';
+		if (len + 12 > (unsigned long)(size - at))
+			return err_set_at(e, ERR_INPUT, path, 0, "bad PNG: %s chunk of "
+				"%lu bytes is longer than the rest of the file (%ld "
+				"bytes)", name, len, size - at - 8);
+		at += 12 + (long)len;
+		if (memcmp(name, "IEND", 4) == 0 || fseek(fp, at, SEEK_SET) != 0)
+			break;
+	}
+	if (fseek(fp, 8, SEEK_SET) != 0)
+		return err_set_errno(e, "cannot read", path);
+	return ERR_OK;
+}
+
+/*
+ * The least deflate output an 8-bit-or-less w x h PNG holds: its rows,
+ * each a filter byte and the packed pixels; deflate expands at most 1032
+ * times, so a file of fewer than a 1032nd of that cannot be one.
+ */
+static double
+png_least_bytes(png_uint_32 w, png_uint_32 h, int bit_depth, int color_type)
+{
+	int channels = color_type == PNG_COLOR_TYPE_RGB ? 3 :
+		color_type == PNG_COLOR_TYPE_RGB_ALPHA ? 4 :
+		color_type == PNG_COLOR_TYPE_GRAY_ALPHA ? 2 : 1;
+	double row = 1.0 + ceil((double)w * channels * bit_depth / 8.0);
+
+	return row * (double)h / 1032.0;
+}
+
 static int
 write_png_stream(FILE *fp, const char *name, const img_image *im,
 	const img_write_opts *opts, err_rec *e)
@@ -179,6 +247,7 @@ read_png(const char *path, int *width, int *height, unsigned char **rgb,
 	png_uint_32 w, h;
 	png_io io;
 	int rc = ERR_OK, passes, pass, bit_depth, color_type;
+	long size;
 	size_t y;
 	FILE *fp;
 
@@ -191,6 +260,11 @@ read_png(const char *path, int *width, int *height, unsigned char **rgb,
 	if (fread(sig, 1, 8, fp) != 8 || png_sig_cmp(sig, 0, 8) != 0) {
 		fclose(fp);
 		return err_set_at(e, ERR_INPUT, path, 0, "not a PNG file");
+	}
+	size = img_file_bytes(fileno(fp));
+	if (size >= 0 && (rc = png_check_chunks(fp, size, path, e)) != ERR_OK) {
+		fclose(fp);
+		return rc;
 	}
 	memset(&io, 0, sizeof io);
 	io.fp = fp;
@@ -206,15 +280,26 @@ read_png(const char *path, int *width, int *height, unsigned char **rgb,
 		free(pixels);
 		free(text);
 		fclose(fp);
+		if (io.io_errno != 0) {
+			errno = io.io_errno;
+			return err_set_errno(e, "cannot read", path);
+		}
 		return err_set_at(e, ERR_INPUT, path, 0, "bad PNG: %s", io.msg);
 	}
-	png_init_io(png, fp);
+	png_set_read_fn(png, &io, read_data);
 	png_set_sig_bytes(png, 8);
 	png_set_user_limits(png, IMG_MAX_DIM, IMG_MAX_DIM);
+	/* No chunk can hold more than the file; a pipe gets libpng's 8 MB.
+	 * Few ancillary chunks are kept (our own files have a handful). */
+	png_set_chunk_malloc_max(png, size > 0 ? (png_alloc_size_t)size :
+		(png_alloc_size_t)8000000);
+	png_set_chunk_cache_max(png, 256);
 	png_read_info(png, info);
 	png_get_IHDR(png, info, &w, &h, &bit_depth, &color_type, NULL, NULL,
 		NULL);
-	if ((rc = img_check_size((long)w, (long)h, path, e)) != ERR_OK)
+	if ((rc = img_check_size((long)w, (long)h, path, e)) != ERR_OK ||
+	    (rc = img_check_room((long)w, (long)h, png_least_bytes(w, h,
+		bit_depth, color_type), size, path, e)) != ERR_OK)
 		goto done;
 	png_set_expand(png);
 	png_set_strip_16(png);

@@ -80,4 +80,24 @@ for o in -rmse -max -w -q; do
 	grep -q -- "^  $o .*[a-z]" help || fail "--help lacks $o"
 done
 
+# a 44-byte PNG declaring a 0x7fff0000-byte tEXt chunk: refused at once,
+# in little memory (libpng would allocate the declared length)
+printf '\211PNG\r\n\032\n\000\000\000\rIHDR\000\000\000\001\000\000\000\001' > big.png
+printf '\010\002\000\000\000\220wS\336\177\377\000\000tEXtabc' >> big.png
+[ "$(wc -c < big.png)" -eq 44 ] || fail "big.png is not 44 bytes"
+t0=$(date +%s)
+if [ -x /usr/bin/time ]; then
+	/usr/bin/time -f '%M' -o mem pcompare big.png big.png > /dev/null 2> err
+	st=$?
+	kb=$(tail -1 mem)
+	[ "$kb" -lt 51200 ] || fail "44-byte PNG: $kb KB"
+else
+	pcompare big.png big.png > /dev/null 2> err; st=$?
+fi
+t1=$(date +%s)
+[ $st -eq 1 ] || fail "44-byte PNG: exit $st"
+[ $((t1 - t0)) -le 1 ] || fail "44-byte PNG: $((t1 - t0)) s"
+grep -q "big.png: bad PNG: tEXt chunk of 2147418112 bytes is longer than the rest of the file" err ||
+	fail "44-byte PNG: $(cat err)"
+
 [ $fails -eq 0 ]

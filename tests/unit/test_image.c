@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -708,7 +709,7 @@ test_hdr_malformed_table(void **state)
 		{ "trailing junk", B("#?RADIANCE\n\n-Y 1 +X 1 x\n\x80\x80\x80\x81"),
 			ERR_INPUT, "resolution" },
 		{ "absurd size", B("#?RADIANCE\n\n-Y 1000000000 +X 1000000000\n"),
-			ERR_LIMIT, "limit" },
+			ERR_LIMIT, "size 1000000000 x 1000000000 exceeds the limit" },
 		{ "too many digits", B("#?RADIANCE\n\n-Y 99999999999999999999999 "
 			"+X 1\n"), ERR_LIMIT, "limit" },
 		{ "too tall", B("#?RADIANCE\n\n-Y 70000 +X 10\n"), ERR_LIMIT,
@@ -1239,6 +1240,104 @@ test_png_malformed(void **state)
 	free(bytes);
 }
 
+/* The PNG CRC (ISO 3309 polynomial, bit by bit), to build test files. */
+static unsigned long
+crc_png(const unsigned char *p, size_t n)
+{
+	unsigned long c = 0xffffffffUL;
+	size_t i;
+	int k;
+
+	for (i = 0; i < n; i++) {
+		c ^= p[i];
+		for (k = 0; k < 8; k++)
+			c = c & 1 ? 0xedb88320UL ^ (c >> 1) : c >> 1;
+	}
+	return c ^ 0xffffffffUL;
+}
+
+static size_t
+put_be32(unsigned char *p, unsigned long v)
+{
+	p[0] = (unsigned char)(v >> 24);
+	p[1] = (unsigned char)(v >> 16);
+	p[2] = (unsigned char)(v >> 8);
+	p[3] = (unsigned char)v;
+	return 4;
+}
+
+/* Signature and IHDR of a w x h 8-bit RGB PNG into p; its length (33). */
+static size_t
+png_head(unsigned char *p, unsigned long w, unsigned long h)
+{
+	static const unsigned char sig[8] = { 0x89, 'P', 'N', 'G', '\r', '\n',
+		0x1a, '\n' };
+	size_t n = 8;
+
+	memcpy(p, sig, 8);
+	n += put_be32(p + n, 13);
+	memcpy(p + n, "IHDR", 4);
+	n += 4;
+	n += put_be32(p + n, w);
+	n += put_be32(p + n, h);
+	memcpy(p + n, "\x08\x02\x00\x00\x00", 5);
+	n += 5;
+	n += put_be32(p + n, crc_png(p + 12, 17));
+	return n;
+}
+
+/*
+ * Memory follows the file, not the header: a 44-byte file declaring a
+ * 0x7fff0000-byte tEXt chunk is refused before anything is allocated (and
+ * fast), and an IHDR of 8192 x 8192 in a file far too short for its
+ * compressed rows is refused by its size.
+ */
+static void
+test_png_limits(void **state)
+{
+	const char *path = path_in(state, "big.png");
+	unsigned char buf[64];
+	struct timespec t0, t1;
+	img_image im;
+	err_rec e;
+	size_t n;
+	double secs;
+
+	n = png_head(buf, 1, 1);
+	n += put_be32(buf + n, 0x7fff0000UL);
+	memcpy(buf + n, "tEXtabc", 7);
+	n += 7;
+	assert_int_equal(n, 44);
+	spit(path, buf, n);
+	clock_gettime(CLOCK_MONOTONIC, &t0);
+	assert_int_equal(img_read_png(path, &im, NULL, &e), ERR_INPUT);
+	clock_gettime(CLOCK_MONOTONIC, &t1);
+	secs = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec -
+		t0.tv_nsec);
+	assert_true(secs < 0.5);
+	assert_null(im.rgb);
+	assert_string_equal(e.file, path);
+	assert_non_null(strstr(e.msg, "tEXt chunk of 2147418112 bytes is longer "
+		"than the rest of the file (3 bytes)"));
+
+	/* 8192 rows of 1 + 3 * 8192 bytes: deflate needs 195,000 bytes at
+	 * least; an empty IDAT and IEND make 57 */
+	n = png_head(buf, 8192, 8192);
+	n += put_be32(buf + n, 0);
+	memcpy(buf + n, "IDAT", 4);
+	n += 4;
+	n += put_be32(buf + n, crc_png((const unsigned char *)"IDAT", 4));
+	n += put_be32(buf + n, 0);
+	memcpy(buf + n, "IEND", 4);
+	n += 4;
+	n += put_be32(buf + n, crc_png((const unsigned char *)"IEND", 4));
+	spit(path, buf, n);
+	assert_int_equal(img_read_png(path, &im, NULL, &e), ERR_INPUT);
+	assert_null(im.rgb);
+	assert_non_null(strstr(e.msg, "picture size 8192 x 8192 needs at least "
+		"195092 bytes of data, the file has 57"));
+}
+
 /* ---- values and comparison --------------------------------------------- */
 
 static void
@@ -1383,6 +1482,7 @@ main(void)
 		cmocka_unit_test(test_png_srgb_values),
 		cmocka_unit_test(test_png_chunks),
 		cmocka_unit_test(test_png_malformed),
+		cmocka_unit_test(test_png_limits),
 		cmocka_unit_test(test_srgb_curve),
 		cmocka_unit_test(test_luminance),
 		cmocka_unit_test(test_compare),
