@@ -215,9 +215,9 @@ suffix_is(const char *path, const char *suffix)
 	return 1;
 }
 
-int
-img_write(const char *path, const img_image *im, const img_write_opts *opts,
-	err_rec *e)
+/* The writer for opts->format or, when automatic, for path's suffix. */
+static img_file_writer
+choose_writer(const char *path, const img_write_opts *opts, err_rec *e)
 {
 	enum img_format f = opts != NULL ? opts->format : IMG_FORMAT_AUTO;
 
@@ -228,20 +228,51 @@ img_write(const char *path, const img_image *im, const img_write_opts *opts,
 			f = IMG_FORMAT_EXR;
 		else if (suffix_is(path, ".png"))
 			f = IMG_FORMAT_PNG;
-		else
-			return err_set(e, ERR_INPUT, "cannot tell the picture format "
-				"of '%s' (use .hdr, .pic, .exr or .png)", path);
+		else {
+			err_set(e, ERR_INPUT, "cannot tell the picture format of '%s' "
+				"(use .hdr, .pic, .exr or .png)", path);
+			return NULL;
+		}
 	}
 	switch (f) {
 	case IMG_FORMAT_HDR:
-		return img_write_hdr(path, im, opts, e);
+		return img_hdr_write_af;
 	case IMG_FORMAT_EXR:
-		return img_write_exr(path, im, opts, e);
+		return img_exr_write_af;
 	case IMG_FORMAT_PNG:
-		return img_write_png(path, im, opts, e);
+		return img_png_write_af;
 	default:
-		return err_set(e, ERR_INPUT, "unknown picture format %d", (int)f);
+		err_set(e, ERR_INPUT, "unknown picture format %d", (int)f);
+		return NULL;
 	}
+}
+
+int
+img_write(const char *path, const img_image *im, const img_write_opts *opts,
+	err_rec *e)
+{
+	img_file_writer w = choose_writer(path, opts, e);
+
+	return w != NULL ? img_write_file(path, im, opts, w, e) : ERR_INPUT;
+}
+
+int
+img_write_to(afile *af, const char *path, const img_image *im,
+	const img_write_opts *opts, err_rec *e)
+{
+	img_write_opts defaults;
+	img_file_writer w = choose_writer(path, opts, e);
+	int rc;
+
+	if (w == NULL)
+		return ERR_INPUT;
+	if (opts == NULL) {
+		img_write_opts_init(&defaults);
+		opts = &defaults;
+	}
+	if ((rc = img_check_write(path, im, opts, e)) != ERR_OK)
+		return rc;
+	return w(af, path, im, opts, e);
 }
 
 void

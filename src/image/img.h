@@ -167,6 +167,12 @@ void img_free(img_image *im);
 void img_write_opts_init(img_write_opts *opts);
 int img_write(const char *path, const img_image *im,
 	const img_write_opts *opts, err_rec *e);
+/* The same into af, opened by the caller (an afile_batch, so that several
+ * pictures land together); path picks the format.  No commit: on failure
+ * the caller aborts. */
+struct afile;
+int img_write_to(struct afile *af, const char *path, const img_image *im,
+	const img_write_opts *opts, err_rec *e);
 int img_write_hdr(const char *path, const img_image *im,
 	const img_write_opts *opts, err_rec *e);
 int img_write_exr(const char *path, const img_image *im,

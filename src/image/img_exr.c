@@ -263,8 +263,8 @@ done:
 }
 
 /* OpenEXR writes through the descriptor. */
-static int
-write_exr_file(afile *af, const char *name, const img_image *im,
+int
+img_exr_write_af(afile *af, const char *name, const img_image *im,
 	const img_write_opts *opts, err_rec *e)
 {
 	exr_io io;
@@ -278,7 +278,7 @@ int
 img_write_exr(const char *path, const img_image *im,
 	const img_write_opts *opts, err_rec *e)
 {
-	return img_write_file(path, im, opts, write_exr_file, e);
+	return img_write_file(path, im, opts, img_exr_write_af, e);
 }
 
 /* ---- reading ----------------------------------------------------------- */

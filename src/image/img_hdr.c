@@ -207,8 +207,8 @@ done:
 	return rc;
 }
 
-static int
-write_hdr_file(afile *af, const char *name, const img_image *im,
+int
+img_hdr_write_af(afile *af, const char *name, const img_image *im,
 	const img_write_opts *opts, err_rec *e)
 {
 	return img_hdr_write_stream(af->fp, name, im, opts, e);
@@ -218,7 +218,7 @@ int
 img_write_hdr(const char *path, const img_image *im,
 	const img_write_opts *opts, err_rec *e)
 {
-	return img_write_file(path, im, opts, write_hdr_file, e);
+	return img_write_file(path, im, opts, img_hdr_write_af, e);
 }
 
 /* ---- reading ----------------------------------------------------------- */

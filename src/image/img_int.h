@@ -23,6 +23,13 @@ typedef int (*img_file_writer)(afile *af, const char *name,
  * beside path, rename it into place on success, remove it on failure. */
 int img_write_file(const char *path, const img_image *im,
 	const img_write_opts *opts, img_file_writer w, err_rec *e);
+/* The writers themselves, into an open afile. */
+int img_hdr_write_af(afile *af, const char *name, const img_image *im,
+	const img_write_opts *opts, err_rec *e);
+int img_exr_write_af(afile *af, const char *name, const img_image *im,
+	const img_write_opts *opts, err_rec *e);
+int img_png_write_af(afile *af, const char *name, const img_image *im,
+	const img_write_opts *opts, err_rec *e);
 
 /* Header lines plus "SOFTWARE=..." joined by newlines (malloc'd). */
 char *img_join_text(const img_write_opts *opts, err_rec *e);

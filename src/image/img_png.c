@@ -192,8 +192,8 @@ write_png_stream(FILE *fp, const char *name, const img_image *im,
 	return ERR_OK;
 }
 
-static int
-write_png_file(afile *af, const char *name, const img_image *im,
+int
+img_png_write_af(afile *af, const char *name, const img_image *im,
 	const img_write_opts *opts, err_rec *e)
 {
 	return write_png_stream(af->fp, name, im, opts, e);
@@ -203,7 +203,7 @@ int
 img_write_png(const char *path, const img_image *im,
 	const img_write_opts *opts, err_rec *e)
 {
-	return img_write_file(path, im, opts, write_png_file, e);
+	return img_write_file(path, im, opts, img_png_write_af, e);
 }
 
 /* ---- reading ----------------------------------------------------------- */

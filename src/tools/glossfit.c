@@ -314,27 +314,27 @@ print_human(const brdf_inst *b, const fit_result *fr, const report *rp,
 }
 
 static int
-write_material(const options *op, int argc, char **argv, const brdf_inst *b,
-	const report *rp)
+write_material(afile_batch *outs, const options *op, int argc, char **argv,
+	const brdf_inst *b, const report *rp)
 {
 	const char *type, *file, *func;
 	double args[8];
 	int nargs, k, rc;
 	char line[2048];
 	size_t len = 0;
-	afile af;
+	afile *af;
 	err_rec e;
 
 	err_clear(&e);
 	if ((rc = fit_radiance_form(b, op->u, &type, &file, &func, args, &nargs,
 	    &e)) != ERR_OK)
 		return tool_fail(prog, &e);
-	if ((rc = afile_open(&af, op->out, &e)) != ERR_OK)
+	if ((af = afile_batch_open(outs, op->out, &e)) == NULL)
 		return tool_fail(prog, &e);
 	for (k = 0; k < argc && len < sizeof line; k++)
 		len += (size_t)snprintf(line + len, sizeof line - len, "%s%s",
 		    k ? " " : "", argv[k]);
-	rc = radw_comment(af.fp, line, &e);
+	rc = radw_comment(af->fp, line, &e);
 	for (k = 0; rc == ERR_OK && k < rp->n; k++) {
 		char buf[256];
 
@@ -344,20 +344,16 @@ write_material(const options *op, int argc, char **argv, const brdf_inst *b,
 		if (!isnan(rp->target[k]))
 			snprintf(buf + strlen(buf), sizeof buf - strlen(buf),
 			    " (target %g)", rp->target[k]);
-		rc = radw_comment(af.fp, buf, &e);
+		rc = radw_comment(af->fp, buf, &e);
 	}
 	if (rc == ERR_OK && file != NULL) {
 		snprintf(line, sizeof line, "%s: %s of %s, found on RAYPATH "
 		    "(gonio's cal folder)", b->model->name, func, file);
-		rc = radw_comment(af.fp, line, &e);
+		rc = radw_comment(af->fp, line, &e);
 	}
 	if (rc == ERR_OK)
-		rc = fit_write_material(af.fp, b, op->name ? op->name : "material",
+		rc = fit_write_material(af->fp, b, op->name ? op->name : "material",
 		    op->u, &e);
-	if (rc == ERR_OK)
-		rc = afile_commit(&af, &e);
-	else
-		afile_abort(&af);
 	return rc == ERR_OK ? 0 : tool_fail(prog, &e);
 }
 
@@ -377,7 +373,8 @@ write_region_rows(FILE *fp, const meter_region *reg, size_t n)
 
 /* Outer regions of the first reported instrument's flux, in degrees. */
 static int
-write_regions(const options *op, const brdf_inst *b, const meter_instrument *ins)
+write_regions(afile_batch *outs, const options *op, const brdf_inst *b,
+	const meter_instrument *ins)
 {
 	meter_opts mo = op->fo.meter;
 	meter_work w;
@@ -385,7 +382,7 @@ write_regions(const options *op, const brdf_inst *b, const meter_instrument *ins
 	size_t n = 0;
 	double flux;
 	int outer_src, rc;
-	afile af;
+	afile *af;
 	err_rec e;
 
 	err_clear(&e);
@@ -395,16 +392,18 @@ write_regions(const options *op, const brdf_inst *b, const meter_instrument *ins
 	rc = meter_flux_regions(&ins->geom, ins->offset, b, &mo, &w, &reg, &n,
 	    &outer_src, &flux, &e);
 	meter_work_free(&w);
-	if (rc == ERR_OK && (rc = afile_open(&af, op->regions, &e)) == ERR_OK) {
+	if (rc == ERR_OK && (af = afile_batch_open(outs, op->regions, &e)) ==
+	    NULL)
+		rc = e.code;
+	if (rc == ERR_OK) {
 		/* the diffuse part is integrated apart: the regions carry the
 		 * lobe's share of the flux */
-		fprintf(af.fp, "# %s, receptor at offset %g: outer integral over "
+		fprintf(af->fp, "# %s, receptor at offset %g: outer integral over "
 		    "the %s, %zu regions with the lobe's share of the flux %.9g\n", ins->id, ins->offset,
 		    outer_src ? "source" : "receptor", n, flux);
-		fprintf(af.fp, "# x_lo\tx_hi\ty_lo\ty_hi (degrees in the "
+		fprintf(af->fp, "# x_lo\tx_hi\ty_lo\ty_hi (degrees in the "
 		    "aperture, x in the plane of incidence)\tflux\terror\n");
-		write_region_rows(af.fp, reg, n);
-		rc = afile_commit(&af, &e);
+		write_region_rows(af->fp, reg, n);
 	}
 	free(reg);
 	return rc == ERR_OK ? 0 : tool_fail(prog, &e);
@@ -412,7 +411,7 @@ write_regions(const options *op, const brdf_inst *b, const meter_instrument *ins
 
 /* Inner regions of one inner integral of the same flux, in degrees. */
 static int
-write_inner_regions(const options *op, const brdf_inst *b,
+write_inner_regions(afile_batch *outs, const options *op, const brdf_inst *b,
 	const meter_instrument *ins)
 {
 	meter_opts mo = op->fo.meter;
@@ -422,7 +421,7 @@ write_inner_regions(const options *op, const brdf_inst *b,
 	size_t n = 0;
 	double at[2];
 	int rc;
-	afile af;
+	afile *af;
 	err_rec e;
 
 	err_clear(&e);
@@ -434,24 +433,25 @@ write_inner_regions(const options *op, const brdf_inst *b,
 	rc = meter_inner_regions(&ins->geom, ins->offset, b, &mo, at, &w, &reg,
 	    &n, &in, &e);
 	meter_work_free(&w);
-	if (rc == ERR_OK && (rc = afile_open(&af, op->inner_regions, &e)) ==
-	    ERR_OK) {
+	if (rc == ERR_OK && (af = afile_batch_open(outs, op->inner_regions,
+	    &e)) == NULL)
+		rc = e.code;
+	if (rc == ERR_OK) {
 		const char *inner = in.inner_is_receptor ? "receptor" : "source";
 
-		fprintf(af.fp, "# %s, receptor at offset %g: inner integral over "
+		fprintf(af->fp, "# %s, receptor at offset %g: inner integral over "
 		    "the %s for the %s point (%g, %g) deg, %zu regions adding "
 		    "up to %.9g (error %.3g)\n", ins->id, ins->offset, inner,
 		    in.inner_is_receptor ? "source" : "receptor",
 		    op->inner_at[0], op->inner_at[1], n, in.val, in.err);
-		fprintf(af.fp, "# mirror %.9g %.9g deviation %.6g %.6g "
+		fprintf(af->fp, "# mirror %.9g %.9g deviation %.6g %.6g "
 		    "(degrees)\n", atan(in.mirror[0]) / NUM_DEGREE,
 		    atan(in.mirror[1]) / NUM_DEGREE,
 		    atan(in.width[0]) / NUM_DEGREE,
 		    atan(in.width[1]) / NUM_DEGREE);
-		fprintf(af.fp, "# x_lo\tx_hi\ty_lo\ty_hi (degrees in the "
+		fprintf(af->fp, "# x_lo\tx_hi\ty_lo\ty_hi (degrees in the "
 		    "%s, x in the plane of incidence)\tshare\terror\n", inner);
-		write_region_rows(af.fp, reg, n);
-		rc = afile_commit(&af, &e);
+		write_region_rows(af->fp, reg, n);
 	}
 	free(reg);
 	return rc == ERR_OK ? 0 : tool_fail(prog, &e);
@@ -468,6 +468,7 @@ main(int argc, char **argv)
 	report rp;
 	int which[FIT_MAX_FREE], nfree, k, j, rc;
 	long evals = 0, readings = 0;
+	static afile_batch outs;
 	err_rec e;
 
 	memset(&op, 0, sizeof op);
@@ -625,13 +626,20 @@ main(int argc, char **argv)
 	}
 	fr.nfree = nfree;
 
-	if (op.out != NULL && (rc = write_material(&op, argc, argv, &b, &rp)))
+	/* the material and the regions land together or not at all */
+	afile_batch_init(&outs);
+	tool_guard_outputs(&outs);
+	if ((op.out != NULL &&
+	    (rc = write_material(&outs, &op, argc, argv, &b, &rp))) ||
+	    (op.regions != NULL &&
+	    (rc = write_regions(&outs, &op, &b, rp.ins[0]))) ||
+	    (op.inner_regions != NULL &&
+	    (rc = write_inner_regions(&outs, &op, &b, rp.ins[0])))) {
+		afile_batch_abort(&outs);
 		return rc;
-	if (op.regions != NULL && (rc = write_regions(&op, &b, rp.ins[0])))
-		return rc;
-	if (op.inner_regions != NULL &&
-	    (rc = write_inner_regions(&op, &b, rp.ins[0])))
-		return rc;
+	}
+	if (afile_batch_commit(&outs, &e) != ERR_OK)
+		return tool_fail(prog, &e);
 	/* "-o -" puts the material on standard output instead of the table */
 	if (op.out != NULL && strcmp(op.out, "-") == 0)
 		;

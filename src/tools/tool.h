@@ -8,6 +8,7 @@
 
 #include <stdio.h>
 
+#include "base/afile.h"
 #include "base/err.h"
 #include "models/brdf.h"
 #include "tool_opt.h"
@@ -99,6 +100,12 @@ const char *tool_raypath(void);
  * that the stack limit of the shell (ulimit -s) does not decide what .cal
  * input works; return fn's exit status (2 when no thread can be made).
  */
+/*
+ * Remove the temporaries of b (the run's outputs, owned by main) when
+ * SIGINT, SIGTERM or SIGHUP ends the run (tool_out.c).
+ */
+void tool_guard_outputs(afile_batch *b);
+
 int tool_run_with_cal_stack(const char *prog, int (*fn)(int, char **),
 	int argc, char **argv);
 

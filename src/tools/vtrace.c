@@ -325,6 +325,7 @@ render_picture(settings *sp, int argc, char **argv)
 	render_ctx *c = NULL;
 	img_image im = { 0, 0, NULL };
 	img_write_opts wo;
+	static afile_batch outs;
 	err_rec e;
 	char view[600], viewline[620], *cmd = NULL;
 	const char *lines[2];
@@ -379,8 +380,18 @@ render_picture(settings *sp, int argc, char **argv)
 	wo.n_header_lines = 2;
 	wo.software = "gonio vtrace";
 	wo.exposure = s.exposure;
-	for (i = 0; i < s.nout && rc == ERR_OK; i++)
-		rc = img_write(s.out[i], &im, &wo, &e);
+	/* every -o lands, or none: one batch, its temporaries removed if a
+	 * signal ends the run */
+	afile_batch_init(&outs);
+	tool_guard_outputs(&outs);
+	for (i = 0; i < s.nout && rc == ERR_OK; i++) {
+		afile *af = afile_batch_open(&outs, s.out[i], &e);
+
+		rc = af == NULL ? e.code : img_write_to(af, s.out[i], &im, &wo, &e);
+	}
+	if (s.nout > 0)
+		rc = rc == ERR_OK ? afile_batch_commit(&outs, &e) :
+			(afile_batch_abort(&outs), rc);
 	if (s.nout == 0)
 		rc = img_hdr_write_stream(stdout, "standard output", &im, &wo, &e);
 done:
