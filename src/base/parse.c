@@ -1,26 +1,79 @@
 #include "parse.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+static int
+is_digit(char c)
+{
+	return c >= '0' && c <= '9';
+}
+
+/*
+ * The whole text is a decimal number: an optional sign, digits with at most
+ * one '.', at least one digit, an optional exponent e[sign]digits.  No
+ * blanks, no hexadecimal, no "inf" or "nan": strtod alone takes them all.
+ */
+int
+parse_is_decimal(const char *text)
+{
+	const char *p = text;
+	int digits = 0;
+
+	if (p == NULL)
+		return 0;
+	if (*p == '+' || *p == '-')
+		p++;
+	for (; is_digit(*p); p++)
+		digits++;
+	if (*p == '.')
+		for (p++; is_digit(*p); p++)
+			digits++;
+	if (digits == 0)
+		return 0;
+	if (*p == 'e' || *p == 'E') {
+		p++;
+		if (*p == '+' || *p == '-')
+			p++;
+		if (!is_digit(*p))
+			return 0;
+		while (is_digit(*p))
+			p++;
+	}
+	return *p == '\0';
+}
+
+const char *
+parse_real_problem(const char *text, double *out)
+{
+	double v;
+
+	if (!parse_is_decimal(text))
+		return "is not a number";
+	errno = 0;
+	v = strtod(text, NULL);
+	if (errno == ERANGE && fabs(v) < DBL_MIN)
+		return "is too small (underflows)";
+	if (errno == ERANGE || !isfinite(v))
+		return "is too large (overflows)";
+	*out = v;
+	return NULL;
+}
 
 int
 parse_real(const char *text, const char *what, double lo, double hi,
 	double *out, err_rec *e)
 {
-	char *end;
+	const char *problem;
 	double v;
 
 	if (text == NULL || *text == '\0')
 		return err_set(e, ERR_INPUT, "%s: missing number", what);
-	errno = 0;
-	v = strtod(text, &end);
-	if (end == text || *end != '\0')
-		return err_set(e, ERR_INPUT, "%s: '%s' is not a number", what, text);
-	if (!isfinite(v) || errno == ERANGE)
-		return err_set(e, ERR_INPUT, "%s: '%s' is not a finite number",
-			what, text);
+	if ((problem = parse_real_problem(text, &v)) != NULL)
+		return err_set(e, ERR_INPUT, "%s: '%s' %s", what, text, problem);
 	if (v < lo || v > hi)
 		return err_set(e, ERR_INPUT, "%s: %s is out of range [%g, %g]",
 			what, text, lo, hi);
@@ -32,14 +85,20 @@ int
 parse_long(const char *text, const char *what, long lo, long hi,
 	long *out, err_rec *e)
 {
+	const char *p = text;
 	char *end;
 	long v;
 
 	if (text == NULL || *text == '\0')
 		return err_set(e, ERR_INPUT, "%s: missing number", what);
+	if (*p == '+' || *p == '-')
+		p++;
+	if (!is_digit(*p))
+		return err_set(e, ERR_INPUT, "%s: '%s' is not a whole number",
+			what, text);
 	errno = 0;
 	v = strtol(text, &end, 10);
-	if (end == text || *end != '\0')
+	if (*end != '\0')
 		return err_set(e, ERR_INPUT, "%s: '%s' is not a whole number",
 			what, text);
 	if (errno == ERANGE || v < lo || v > hi)

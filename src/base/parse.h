@@ -1,13 +1,26 @@
 /*
  * parse.h -- strict number parsing for options and input files.
  *
- * A number is accepted only when the whole text is consumed, the value is
- * finite and it lies in [lo, hi].  The message names what was being parsed.
+ * A number is accepted only when the whole text is a decimal number
+ * (parse_is_decimal: no leading or trailing blanks, no hexadecimal, no
+ * "inf" or "nan"), its value is finite and not an underflow, and it lies in
+ * [lo, hi].  The message names what was being parsed and says which of
+ * these failed ("too small (underflows)", "too large (overflows)", "out of
+ * range [lo, hi]").
  */
 #ifndef GONIO_PARSE_H
 #define GONIO_PARSE_H
 
 #include "err.h"
+
+/* Nonzero when all of text is [sign] digits [. digits] [e [sign] digits]
+ * with at least one digit (".5" and "5." count). */
+int parse_is_decimal(const char *text);
+
+/* What is wrong with text as a number ("is not a number", "is too small
+ * (underflows)", "is too large (overflows)"), or NULL with *out set: for
+ * readers that word their own messages. */
+const char *parse_real_problem(const char *text, double *out);
 
 /* Parse text as a double in [lo, hi]; what names it in messages. */
 int parse_real(const char *text, const char *what, double lo, double hi,

@@ -121,13 +121,10 @@ number(struct reader *rd, const char *text, const char *what, double lo,
 static int
 looks_numeric(const char *text, char delim)
 {
-	char buf[64], *end;
+	char buf[64];
 	const char *t = flop_text_number(text, delim, buf, sizeof buf);
 
-	if (*t == '\0')
-		return 0;
-	(void)strtod(t, &end);
-	return *end == '\0';
+	return parse_is_decimal(t);
 }
 
 void

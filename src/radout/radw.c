@@ -20,8 +20,8 @@ write_failed(err_rec *e)
 }
 
 /* A word Radiance reads back as one token. */
-static int
-check_word(const char *what, const char *s, err_rec *e)
+int
+radw_check_word(const char *what, const char *s, err_rec *e)
 {
 	const char *p;
 
@@ -61,16 +61,16 @@ radw_primitive(FILE *fp, const char *modifier, const char *type,
 {
 	int i, rc;
 
-	if ((rc = check_word("modifier", modifier, e)) != ERR_OK ||
-	    (rc = check_word("material type", type, e)) != ERR_OK ||
-	    (rc = check_word("identifier", id, e)) != ERR_OK)
+	if ((rc = radw_check_word("modifier", modifier, e)) != ERR_OK ||
+	    (rc = radw_check_word("material type", type, e)) != ERR_OK ||
+	    (rc = radw_check_word("identifier", id, e)) != ERR_OK)
 		return rc;
 	if (nstr < 0 || nstr > RADW_MAX_ARGS || nreal < 0 ||
 	    nreal > RADW_MAX_ARGS)
 		return err_set(e, ERR_INPUT, "%s '%s': %d strings and %d reals "
 			"(at most %d each)", type, id, nstr, nreal, RADW_MAX_ARGS);
 	for (i = 0; i < nstr; i++)
-		if ((rc = check_word("string argument", str[i], e)) != ERR_OK)
+		if ((rc = radw_check_word("string argument", str[i], e)) != ERR_OK)
 			return rc;
 	for (i = 0; i < nreal; i++)
 		if (!isfinite(real[i]))

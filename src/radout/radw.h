@@ -37,6 +37,10 @@
 /* Largest number of string or real arguments a primitive may have. */
 #define RADW_MAX_ARGS 256
 
+/* The check every writer applies to a modifier, type, identifier or
+ * string: what names it in the message ("material", "name"). */
+int radw_check_word(const char *what, const char *s, err_rec *e);
+
 /* Comment lines: "# " before each line of text (which may hold '\n'). */
 int radw_comment(FILE *fp, const char *text, err_rec *e);
 

@@ -54,8 +54,11 @@ parse_ray_line(char *line, const char *name, long lineno, double v[6],
 		save = *p;
 		*p = '\0';
 		if (parse_real(w, what[k], -1e30, 1e30, &v[k], &pe) != ERR_OK) {
+			double x;
+			const char *problem = parse_real_problem(w, &x);
 			int rc = err_set_at(e, ERR_INPUT, name, lineno,
-				"%s: '%.40s' is not a finite number", what[k], w);
+				"%s: '%.40s' %s", what[k], w, problem != NULL ? problem :
+				"is out of range [-1e30, 1e30]");
 
 			*p = save;
 			return rc;

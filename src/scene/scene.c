@@ -405,7 +405,8 @@ scene_read_file(scene *s, const char *path, const scene_opts *o,
 		rc = err_set_errno(e, "cannot read", path);
 		goto done;
 	}
-	rc = scene_read_text(s, buf, len, is_stdin ? "-" : path, o, e);
+	rc = scene_read_text(s, buf, len, is_stdin ? "standard input" : path, o,
+		e);
 done:
 	free(buf);
 	if (!is_stdin)

@@ -172,7 +172,7 @@ int
 scene_read_real(scene_reader *r, const char *prim, long i, double *v)
 {
 	char buf[72], q[QUOTE_MAX + 4];
-	err_rec pe;
+	const char *problem;
 	scene_word w;
 	int rc = scene_need_word(r, &w, "real argument", prim);
 
@@ -185,10 +185,9 @@ scene_read_real(scene_reader *r, const char *prim, long i, double *v)
 			prim, q);
 	memcpy(buf, w.p, w.len);
 	buf[w.len] = '\0';
-	if (parse_real(buf, "x", -HUGE_VAL, HUGE_VAL, v, &pe) != ERR_OK)
+	if ((problem = parse_real_problem(buf, v)) != NULL)
 		return err_set_at(r->e, ERR_INPUT, r->file, w.line,
-			"real argument %ld of '%s': '%s' is not a finite number",
-			i + 1, prim, q);
+			"real argument %ld of '%s': '%s' %s", i + 1, prim, q, problem);
 	return ERR_OK;
 }
 

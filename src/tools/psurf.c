@@ -436,7 +436,9 @@ psurf_main(int argc, char **argv)
 		return rc == TOOL_DONE ? tool_close_stdout(prog) : rc;
 	}
 	free(ops);
-	rc = parse_long(argv[6], "m", 1, MAX_GRID, &m, &e);
+	rc = tool_gen_names(argv[1], argv[2], &e);
+	if (rc == ERR_OK)
+		rc = parse_long(argv[6], "m", 1, MAX_GRID, &m, &e);
 	if (rc == ERR_OK)
 		rc = parse_long(argv[7], "n", 1, MAX_GRID, &n, &e);
 	if (rc == ERR_OK)

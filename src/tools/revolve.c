@@ -157,7 +157,9 @@ revolve_main(int argc, char **argv)
 		return rc == TOOL_DONE ? tool_close_stdout(prog) : rc;
 	}
 	free(ops);
-	rc = parse_long(argv[5], "nseg", 1, MAX_SEGMENTS, &nseg, &e);
+	rc = tool_gen_names(argv[1], argv[2], &e);
+	if (rc == ERR_OK)
+		rc = parse_long(argv[5], "nseg", 1, MAX_SEGMENTS, &nseg, &e);
 	if (rc == ERR_OK)
 		rc = tool_gen_finish(&g, (const char *const *)argv + 3, names, 2,
 		    &e);

@@ -68,6 +68,7 @@ typedef struct tool_gen {
 	int param[2];           /* externals: the parameters */
 	int nparam;
 	int var[TOOL_GEN_MAX];  /* the expressions, as variables */
+	const char *name[TOOL_GEN_MAX]; /* and their names, for messages */
 	int nexpr;
 } tool_gen;
 
@@ -81,7 +82,11 @@ int tool_gen_init(tool_gen *g, const char *const *params, int nparam,
 #define TOOL_GEN_OPTS 6
 void tool_gen_opts(tool_gen *g, double off[3], int *smooth,
 	const char *smooth_help, tool_opt *out);
-/* Add the expressions (named for messages), link, make the state. */
+/* The material and the name of the output must be words a scene reader
+ * reads back (radw_check_word). */
+int tool_gen_names(const char *material, const char *name, err_rec *e);
+/* Add the expressions (named for messages; the names must outlive g),
+ * link, make the state. */
 int tool_gen_finish(tool_gen *g, const char *const *exprs,
 	const char *const *names, int nexpr, err_rec *e);
 /* Evaluate every expression at the parameter values; an error names the

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "cal/cal.h"
+#include "radout/radw.h"
 
 int
 tool_gen_init(tool_gen *g, const char *const *params, int nparam,
@@ -72,6 +73,14 @@ tool_gen_opts(tool_gen *g, double off[3], int *smooth, const char *smooth_help,
 }
 
 int
+tool_gen_names(const char *material, const char *name, err_rec *e)
+{
+	int rc = radw_check_word("material", material, e);
+
+	return rc != ERR_OK ? rc : radw_check_word("name", name, e);
+}
+
+int
 tool_gen_finish(tool_gen *g, const char *const *exprs,
 	const char *const *names, int nexpr, err_rec *e)
 {
@@ -109,6 +118,8 @@ tool_gen_finish(tool_gen *g, const char *const *exprs,
 		}
 	}
 	g->nexpr = nexpr;
+	for (i = 0; i < nexpr; i++)
+		g->name[i] = names[i];
 	g->st = cal_state_new(g->prog, e);
 	if (g->st == NULL)
 		return e->code ? e->code : ERR_NOMEM;
@@ -127,10 +138,10 @@ tool_gen_eval(tool_gen *g, const double *params, double *out, err_rec *e)
 		rc = cal_eval_var(g->st, g->var[i], &out[i], e);
 		if (rc != ERR_OK) {
 			if (g->nparam == 1)
-				err_prefix(e, "at t = %.10g", params[0]);
+				err_prefix(e, "%s at t = %.10g", g->name[i], params[0]);
 			else
-				err_prefix(e, "at s = %.10g, t = %.10g", params[0],
-					params[1]);
+				err_prefix(e, "%s at s = %.10g, t = %.10g", g->name[i],
+					params[0], params[1]);
 			return rc;
 		}
 	}

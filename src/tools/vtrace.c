@@ -306,6 +306,10 @@ read_scene(const settings *s, scene *sc, render_ctx **c, err_rec *e)
 		rc = scene_read_file(sc, "-", &so, e);
 	for (i = 0; i < s->nfiles && rc == ERR_OK; i++)
 		rc = scene_read_file(sc, s->files[i], &so, e);
+	if (rc == ERR_OK && sc->nsurf == 0)   /* not a black picture */
+		rc = err_set_at(e, ERR_INPUT, s->nfiles == 0 ? "standard input" :
+			s->nfiles == 1 ? s->files[0] : NULL, 0, "the scene has no "
+			"surfaces");
 	if (rc == ERR_OK)
 		rc = render_new(c, sc, &s->ro, e);
 	if (rc != ERR_OK)

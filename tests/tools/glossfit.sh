@@ -200,7 +200,7 @@ bad resolve "lies where the reading hardly changes with alpha_x for ward-gmd wit
 	-t d523-20 102.447
 bad tile "haze at 18.1/21.9 deg 150 is out of reach for ward-gmd with 20 deg specular gloss held at 100" \
 	-t d523-20 100 -t e430-20 150
-bad nan "glossfit: -t: 'nan' is not a finite number" -t d523-20 nan
+bad nan "glossfit: -t: 'nan' is not a number" -t d523-20 nan
 bad unknown "glossfit: -t: unknown instrument 'd523-45'" -t d523-45 50
 bad count "glossfit: 2 quantities to fit but 1 target" -fit spec,rough -t d523-20 50
 bad model "unknown model 'plastik'" -m plastik -t d523-20 50

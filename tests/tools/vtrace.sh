@@ -80,7 +80,7 @@ check_bad() {   # expected message fragment, scene text
 }
 check_bad "unknown type 'plastik'" "void plastik m 0 0 5 1 1 1 0 0"
 check_bad "undefined modifier 'm'" "m sphere s 0 0 4 0 0 0 1"
-check_bad "not a finite number" "void plastic m 0 0 5 1 nan 1 0 0"
+check_bad "'nan' is not a number" "void plastic m 0 0 5 1 nan 1 0 0"
 check_bad "takes 5 real arguments, not 4" "void plastic m 0 0 4 1 1 1 0"
 check_bad "end of input" "void plastic m 0 0 5 1 1"
 check_bad "use -allow-commands to permit it" "!echo hello"
@@ -127,9 +127,9 @@ check_bad_ray() {   # expected message fragment, input
 check_bad_ray "5 numbers where a ray needs 6" "0 0 1 0 0 -1
 0 0 1 0 0"
 check_bad_ray "more than 6 numbers" "0 0 1 0 0 -1 7"
-check_bad_ray "dz: 'x' is not a finite number" "0 0 1 0 0 x"
+check_bad_ray "dz: 'x' is not a number" "0 0 1 0 0 x"
 check_bad_ray "the direction is zero" "0 0 1 0 0 0"
-check_bad_ray "oy: 'inf' is not a finite number" "0 inf 1 0 0 -1"
+check_bad_ray "oy: 'inf' is not a number" "0 inf 1 0 0 -1"
 printf '0 0 1 0 0 -1\n' | vtrace -rays > /dev/null 2> err
 [ $? -eq 1 ] && grep -q 'name the scene files' err || fail "-rays without a scene"
 
