@@ -149,12 +149,12 @@ img_check_write(const char *name, const img_image *im,
 	return ERR_OK;
 }
 
-int
-img_write_file(const char *path, const img_image *im,
+/* Check the picture and write it with w into af (opts NULL: defaults). */
+static int
+write_into(afile *af, const char *path, const img_image *im,
 	const img_write_opts *opts, img_file_writer w, err_rec *e)
 {
 	img_write_opts defaults;
-	afile t;
 	int rc;
 
 	if (opts == NULL) {
@@ -163,9 +163,19 @@ img_write_file(const char *path, const img_image *im,
 	}
 	if ((rc = img_check_write(path, im, opts, e)) != ERR_OK)
 		return rc;
+	return w(af, path, im, opts, e);
+}
+
+int
+img_write_file(const char *path, const img_image *im,
+	const img_write_opts *opts, img_file_writer w, err_rec *e)
+{
+	afile t;
+	int rc;
+
 	if ((rc = afile_open(&t, path, e)) != ERR_OK)
 		return rc;
-	if ((rc = w(&t, path, im, opts, e)) != ERR_OK) {
+	if ((rc = write_into(&t, path, im, opts, w, e)) != ERR_OK) {
 		afile_abort(&t);
 		return rc;
 	}
@@ -260,19 +270,9 @@ int
 img_write_to(afile *af, const char *path, const img_image *im,
 	const img_write_opts *opts, err_rec *e)
 {
-	img_write_opts defaults;
 	img_file_writer w = choose_writer(path, opts, e);
-	int rc;
 
-	if (w == NULL)
-		return ERR_INPUT;
-	if (opts == NULL) {
-		img_write_opts_init(&defaults);
-		opts = &defaults;
-	}
-	if ((rc = img_check_write(path, im, opts, e)) != ERR_OK)
-		return rc;
-	return w(af, path, im, opts, e);
+	return w != NULL ? write_into(af, path, im, opts, w, e) : ERR_INPUT;
 }
 
 void
