@@ -96,7 +96,9 @@ else
 fi
 t1=$(date +%s)
 [ $st -eq 1 ] || fail "44-byte PNG: exit $st"
-[ $((t1 - t0)) -le 1 ] || fail "44-byte PNG: $((t1 - t0)) s"
+# whole seconds of a loaded machine, sanitizers included: the read itself
+# is timed in test_image
+[ $((t1 - t0)) -le 2 ] || fail "44-byte PNG: $((t1 - t0)) s"
 grep -q "big.png: bad PNG: tEXt chunk of 2147418112 bytes is longer than the rest of the file" err ||
 	fail "44-byte PNG: $(cat err)"
 
