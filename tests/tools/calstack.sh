@@ -30,7 +30,7 @@ view="-vp 0 -4 0 -vd 0 1 0 -vh 40 -vv 40"
 
 (
 	ulimit -s 1024 || exit 0
-	vtrace $view -x 8 -y 8 -n 2 -o deep.hdr deep.rad 2> v.err ||
+	vtrace $view -x 8 -y 8 -threads 2 -o deep.hdr deep.rad 2> v.err ||
 		echo "FAIL: vtrace: deep .cal with a 1 MB stack: $(cat v.err)"
 	revolve m v 't' '1 + 1e-9 * deep' 2 -f deep.cal > deep1.rad 2> r.err ||
 		echo "FAIL: revolve: deep .cal with a 1 MB stack: $(cat r.err)"

@@ -21,8 +21,8 @@ bad() {
 # strict numbers: no hexadecimal, no blanks, the reason named
 bad "-s: '0x1p-2' is not a number" glossmeter -s 0x1p-2
 bad "-s: ' 0.5' is not a number" glossmeter -s ' 0.5'
-bad "-e: '1e-400' is too small (underflows)" vtrace -e 1e-400 -o x.hdr
-bad "-e: '1e400' is too large (overflows)" vtrace -e 1e400 -o x.hdr
+bad "-exposure: '1e-400' is too small (underflows)" vtrace -exposure 1e-400 -o x.hdr
+bad "-exposure: '1e400' is too large (overflows)" vtrace -exposure 1e400 -o x.hdr
 printf 'void plastic m 0 0 5 1e-400 1 1 0 0\n' > u.rad
 bad "u.rad:1: real argument 1 of 'm': '1e-400' is too small (underflows)" \
 	vtrace -x 4 -y 4 -o u.hdr u.rad
