@@ -2,10 +2,12 @@
 #
 #   make            library and tools (build/); never installs packages
 #   make deps       install (as root) or name the Debian packages needed
-#   make check      unit tests, tool tests, man-page lint, the installed
-#                   tree (a staged install: layout, headers, examples/ and
-#                   every man-page example, RAYPATH unset), then the unit
-#                   and tool tests again under ASan + UBSan
+#   make check      unit tests, tool tests, fuzz-input replay, the bad-input
+#                   catalogue, man-page lint, the installed tree (a staged
+#                   install: layout, headers, examples/ and every man-page
+#                   example, RAYPATH unset), then the unit and tool tests
+#                   and the replay again under ASan + UBSan
+#   make fuzz       libFuzzer harnesses (clang), FUZZ_S seconds each
 #   make demo       standard readings of example materials into out/
 #   make bench      accuracy-versus-cost tables
 #   make compat     vtrace's ray mode against Radiance's rtrace, when
@@ -32,6 +34,8 @@ TEST_SRC    := $(sort $(wildcard tests/unit/test_*.c))
 TESTS       := $(patsubst tests/unit/%.c,%,$(TEST_SRC))
 TEST_COMMON := $(sort $(wildcard tests/unit/testutil*.c))
 BENCH_SRC   := $(sort $(wildcard tests/bench/bench_*.c))
+FUZZ_SRC    := $(sort $(wildcard tests/fuzz/fuzz_*.c))
+FUZZ_TARGETS := $(patsubst tests/fuzz/fuzz_%.c,%,$(FUZZ_SRC))
 BENCHES     := $(patsubst tests/bench/%.c,%,$(BENCH_SRC))
 MANS        := $(sort $(wildcard man/*.[1-9]))
 MAN1        := $(filter %.1,$(MANS))
@@ -62,6 +66,9 @@ PC              := $(BUILD)/gonio.pc
 BINS            := $(TOOLS:%=$(BUILD)/bin/%)
 TEST_BINS       := $(TESTS:%=$(BUILD)/tests/%)
 BENCH_BINS      := $(BENCHES:%=$(BUILD)/bench/%)
+FUZZ_COMMON_OBJ := $(BUILD)/obj/tests/fuzz/fuzzutil.o
+REPLAY_BINS     := $(FUZZ_TARGETS:%=$(BUILD)/fuzz/replay-%)
+FUZZ_BINS       := $(FUZZ_TARGETS:%=$(BUILD)/fuzz/fuzz-%)
 
 # pkg-config runs once per query and make run, on first use (so `make deps`
 # and `make clean` need none); a failed query stops the build with the way
@@ -80,8 +87,9 @@ ALL_CFLAGS  = $(WARN) -D_POSIX_C_SOURCE=200809L -Isrc -I$(BUILD)/gen -pthread \
 	      $(DEP_CFLAGS) $(CFLAGS) $(EXTRA_CFLAGS)
 ALL_LDFLAGS = -pthread $(LDFLAGS) $(EXTRA_LDFLAGS)
 
-.PHONY: FORCE all deps deps-check check unit-tests tool-tests man-lint man-examples \
-	install-check regress sanitize valgrind demo bench figures install uninstall clean bless \
+.PHONY: FORCE all deps deps-check check unit-tests tool-tests bad-inputs \
+	fuzz fuzz-bins fuzz-replay man-lint man-examples install-check \
+	regress sanitize valgrind demo bench figures install uninstall clean bless \
 	compat
 .SUFFIXES:
 # Objects are intermediate files of the pattern rules; keep them.
@@ -186,12 +194,30 @@ $(BUILD)/bench/%: $(BUILD)/obj/tests/bench/%.o $(LIB) $(BUILD)/flags
 	@$(if $(V),,echo "  LD      $@")
 	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $< $(LIB) $(DEP_LIBS) -lm
 
+# A fuzz harness linked with a plain main() that replays files (any
+# compiler), or with libFuzzer (clang's -fsanitize=fuzzer, make fuzz).
+$(BUILD)/fuzz/replay-%: $(BUILD)/obj/tests/fuzz/fuzz_%.o \
+		$(BUILD)/obj/tests/fuzz/replay.o $(FUZZ_COMMON_OBJ) $(LIB) $(BUILD)/flags
+	@mkdir -p $(dir $@)
+	@$(if $(V),,echo "  LD      $@")
+	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $< $(BUILD)/obj/tests/fuzz/replay.o \
+		$(FUZZ_COMMON_OBJ) $(LIB) $(DEP_LIBS) -lm
+
+$(BUILD)/fuzz/fuzz-%: $(BUILD)/obj/tests/fuzz/fuzz_%.o $(FUZZ_COMMON_OBJ) \
+		$(LIB) $(BUILD)/flags
+	@mkdir -p $(dir $@)
+	@$(if $(V),,echo "  LD      $@")
+	$(Q)$(CC) $(ALL_LDFLAGS) -fsanitize=fuzzer -o $@ $< $(FUZZ_COMMON_OBJ) \
+		$(LIB) $(DEP_LIBS) -lm
+
 # ---- tests ---------------------------------------------------------------
 
 check: deps-check
-	$(MAKE) unit-tests tool-tests man-lint install-check regress
+	$(MAKE) unit-tests tool-tests fuzz-replay bad-inputs man-lint \
+		install-check regress
 	$(MAKE) BUILD=$(BUILD)/san EXTRA_CFLAGS='$(SANITIZE)' \
-		EXTRA_LDFLAGS='$(SANITIZE)' CFLAGS='-O1 -g' unit-tests tool-tests
+		EXTRA_LDFLAGS='$(SANITIZE)' CFLAGS='-O1 -g' unit-tests tool-tests \
+		fuzz-replay
 	@echo "check: all test groups passed"
 
 unit-tests: $(TEST_BINS) $(BINS)
@@ -199,6 +225,29 @@ unit-tests: $(TEST_BINS) $(BINS)
 
 tool-tests: $(BINS)
 	@scripts/run-tests tools $(BUILD)/bin tests/tools/*.sh
+
+# Every seed and crash file of tests/fuzz through its harness.
+fuzz-replay: $(REPLAY_BINS)
+	@scripts/fuzz replay $(BUILD)/fuzz $(FUZZ_TARGETS)
+
+# libFuzzer with ASan + UBSan, FUZZ_S seconds per target, one after the
+# other; new crash inputs land in tests/fuzz/TARGET/crashes/.
+FUZZ_S     ?= 60
+FUZZ_BUILD  = $(BUILD)/fuzz-clang
+FUZZ_CFLAGS = -fsanitize=fuzzer-no-link,address,undefined \
+	      -fno-sanitize-recover=all -fno-omit-frame-pointer
+fuzz:
+	@scripts/deps fuzz
+	$(MAKE) BUILD=$(FUZZ_BUILD) CC=clang WERROR= CFLAGS='-O1 -g' \
+		EXTRA_CFLAGS='$(FUZZ_CFLAGS)' \
+		EXTRA_LDFLAGS='-fsanitize=address,undefined' fuzz-bins
+	@scripts/fuzz run $(FUZZ_BUILD)/fuzz $(FUZZ_S) $(FUZZ_TARGETS)
+
+fuzz-bins: $(FUZZ_BINS)
+
+# The catalogue of hostile inputs in tests/bad (format: tests/bad/README.md).
+bad-inputs: $(BINS)
+	@tests/bad/run $(BUILD)/bin
 
 man-lint:
 	mandoc -T lint -W warning $(MANS)
@@ -291,4 +340,4 @@ clean:
 
 -include $(LIB_OBJ:.o=.d) $(PIC_OBJ:.o=.d) $(TOOL_COMMON_OBJ:.o=.d) $(TEST_COMMON_OBJ:.o=.d) \
 	$(TOOL_SRC:%.c=$(BUILD)/obj/%.d) $(TEST_SRC:%.c=$(BUILD)/obj/%.d) \
-	$(BENCH_SRC:%.c=$(BUILD)/obj/%.d)
+	$(BENCH_SRC:%.c=$(BUILD)/obj/%.d) $(FUZZ_SRC:%.c=$(BUILD)/obj/%.d)
