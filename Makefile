@@ -18,7 +18,7 @@
 #
 # Sources are found by wildcard: a library module is a folder under src/,
 # a tool is src/tools/NAME.c (helpers shared by tools: src/tools/tool_*.c),
-# a unit test is tests/unit/test_NAME.c, a tool test tests/tools/NAME.sh,
+# a unit test is tests/unit/test_NAME.c, a tool test tests/tools/NAME.sh (with tests/tools/lib.sh),
 # a program using the installed library examples/NAME.c (make check).
 
 include config.mk
@@ -224,7 +224,7 @@ unit-tests: $(TEST_BINS) $(BINS)
 	@scripts/run-tests unit $(TEST_BINS)
 
 tool-tests: $(BINS)
-	@scripts/run-tests tools $(BUILD)/bin tests/tools/*.sh
+	@scripts/run-tests tools $(BUILD)/bin $(filter-out %/lib.sh,$(wildcard tests/tools/*.sh))
 
 # Every seed and crash file of tests/fuzz through its harness.
 fuzz-replay: $(REPLAY_BINS)

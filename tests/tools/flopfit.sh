@@ -2,22 +2,8 @@
 # flopfit: real output on the shipped paint data and on synthetic curves,
 # layouts that must agree, and bad input (file:line message, exit 1, no
 # output).  Run with flopfit on PATH and TOP = the repository root.
-set -u
+. "$TOP/tests/tools/lib.sh"
 paints="$TOP/tests/data/paints/derived_multiangle_lab.csv"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-
-fail() {
-	echo "FAIL: $*"
-	failures=$((failures + 1))
-}
-
-# near ACTUAL EXPECTED TOL WHAT
-near() {
-	awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d;
-		exit !(a != "" && d <= t) }' || fail "$4: got '$1', expected $2 +- $3"
-}
 
 # field of the TSV row whose columns 1 and 4 are SAMPLE and FIT, by header name
 col() {  # file sample fit name
@@ -353,5 +339,5 @@ if [ -w /dev/full ]; then
 	[ $? -eq 2 ] || fail "write error exit 2"
 fi
 
-[ $failures -eq 0 ] || { echo "$failures failure(s)"; exit 1; }
+[ $fails -eq 0 ] || { echo "$fails failure(s)"; exit 1; }
 echo "flopfit: all checks passed"

@@ -3,22 +3,7 @@
 # glossmeter, the Radiance files it writes, the region dumps, and bad
 # targets and options (a message, exit 1, no file).  Run with glossfit and
 # glossmeter on PATH and TOP = the repository root.
-set -u
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-
-fail() {
-	echo "FAIL: $*"
-	failures=$((failures + 1))
-}
-
-# near ACTUAL EXPECTED TOL WHAT
-near() {
-	awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d;
-		exit !(a != "" && d <= t) }' || fail "$4: got '$1', expected $2 +- $3"
-}
-
+. "$TOP/tests/tools/lib.sh"
 # field NAME of the second line of a TSV file
 col() {
 	awk -F '\t' -v n="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == n) c = i }
@@ -219,16 +204,12 @@ glossfit -t d523-20 >"$tmp/out" 2>"$tmp/err"
 	fail "missing value: $(cat "$tmp/err")"
 
 # usage, system errors
-glossfit -h | grep -q '^usage: glossfit' || fail "-h"
-glossfit --help >"$tmp/help" || fail "--help"
 glossfit -t d523-20 80 -e 0.01 >"$tmp/old" 2>"$tmp/err" &&
 	glossfit -t d523-20 80 -tol 0.01 >"$tmp/new" && cmp -s "$tmp/old" "$tmp/new" &&
 	grep -q '^glossfit: -e is an old name: use -tol$' "$tmp/err" || fail "-e as -tol"
 glossfit -t D523-20 80 >/dev/null || fail "-t D523-20"
-for o in -t -fit -range -like -match -i -tol -F -hsum -w -b -o -n -u -regions \
-    -inner-regions -inner-at -H -list -m -d -s -r -p -metal; do
-	grep -q -- "^  $o " "$tmp/help" || fail "--help lacks $o"
-done
+help_lists glossfit -t -fit -range -like -match -i -tol -F -hsum -w -b -o -n -u \
+	-regions -inner-regions -inner-at -H -list -m -d -s -r -p -metal
 glossfit -list | grep -q '^e430-doi' || fail "-list"
 glossfit -q >/dev/null 2>&1
 [ $? -eq 1 ] || fail "unknown option"
@@ -239,5 +220,5 @@ if [ -w /dev/full ]; then
 	[ $? -eq 2 ] || fail "write error exit 2"
 fi
 
-[ $failures -eq 0 ] || { echo "$failures failure(s)"; exit 1; }
+[ $fails -eq 0 ] || { echo "$fails failure(s)"; exit 1; }
 echo "glossfit: all checks passed"

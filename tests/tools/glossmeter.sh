@@ -2,22 +2,7 @@
 # glossmeter: output layout, readings against closed forms, sweeps, and bad
 # input (one message, exit 1, nothing on stdout).  Run with glossmeter on
 # PATH and TOP = the repository root.
-set -u
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-
-fail() {
-	echo "FAIL: $*"
-	failures=$((failures + 1))
-}
-
-# near ACTUAL EXPECTED TOL WHAT
-near() {
-	awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d;
-		exit !(a != "" && d <= t) }' || fail "$4: got '$1', expected $2 +- $3"
-}
-
+. "$TOP/tests/tools/lib.sh"
 # value of instrument ID in a reading table
 value() { awk -F '\t' -v id="$2" '$1 == id { print $3 }' "$1"; }
 
@@ -167,13 +152,8 @@ grep -q '^glossmeter: unknown option -q$' "$tmp/err" ||
 	fail "unknown option message: $(cat "$tmp/err")"
 
 # -h and --help print the usage and every option with a sentence
-glossmeter -h | grep -q '^usage: glossmeter' || fail "-h"
-glossmeter --help >"$tmp/help" || fail "--help exited $?"
-for o in -m -d -s -r -ry -p -metal -i -F -rtol -atol -b -w -sides -hsum -g \
-    -S -R -offset -std -rot -tilt -sweep -lin -log -H -list -o; do
-	grep -q "^  $o[ ].*[A-Za-z]" "$tmp/help" || grep -q "^  $o\$" "$tmp/help" ||
-		fail "--help lacks $o"
-done
+help_lists glossmeter -m -d -s -r -ry -p -metal -i -F -rtol -atol -b -w -sides \
+	-hsum -g -S -R -offset -std -rot -tilt -sweep -lin -log -H -list -o
 
-echo "glossmeter.sh: $failures failures"
-[ "$failures" -eq 0 ]
+echo "glossmeter.sh: $fails fails"
+[ "$fails" -eq 0 ]

@@ -1,12 +1,8 @@
 #!/bin/sh
 # pcompare: errors of hand-made pictures worked out by hand, tolerances
 # and exit statuses.
-set -u
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$dir" || exit 2
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$TOP/tests/tools/lib.sh"
+cd "$tmp" || exit 2
 
 # 2 x 1 flat RGBE pictures: (128 128 128 129) is 128.5 / 128 in every
 # channel, (128 128 128 130) twice that
@@ -74,11 +70,7 @@ grep -q "2 operands expected (picture reference), got 1" err ||
 pcompare a.hdr b.hdr -q -rmse 1 || fail "options after the pictures"
 pcompare -t 0 a.hdr a.hdr > /dev/null 2> err &&
 	grep -q "^pcompare: -t is an old name: use -rmse$" err || fail "old -t"
-pcompare -h > help || fail "-h"
-pcompare --help > help2 && cmp -s help help2 || fail "--help"
-for o in -rmse -max -w -q; do
-	grep -q -- "^  $o .*[a-z]" help || fail "--help lacks $o"
-done
+help_lists pcompare -rmse -max -w -q
 
 # a 44-byte PNG declaring a 0x7fff0000-byte tEXt chunk: refused at once,
 # in little memory (libpng would allocate the declared length)

@@ -3,14 +3,8 @@
 # surfaces by the divergence theorem (computed here in awk from the
 # polygons), bad input refused with nothing written, and the form of -s
 # output (its numbers are checked in tests/unit/test_smooth.c).
-set -u
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$dir" || exit 2
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-flat() { awk 'BEGIN { RS = "" } !/^#/ { s = $1 " " $2 " " $3
-	for (i = 7; i <= NF; i++) s = s " " $i; print s }' "$1"; }
+. "$TOP/tests/tools/lib.sh"
+cd "$tmp" || exit 2
 # Of a polygon file: count, the sum of the vector areas (0 for a closed
 # surface), and the enclosed volume sum(centroid . area vector) / 3 (> 0
 # when the normals point out)
@@ -121,14 +115,7 @@ es=$(pcompare smooth.hdr exact.hdr | awk '{ print $3 }')
 awk -v f="$ef" -v s="$es" 'BEGIN { exit !(f > .1 && s < .03 && s < f / 5) }' ||
 	fail "smoothed ball: rel_rmse $es, faceted $ef"
 
-bad() {   # message fragment, arguments...
-	frag=$1; shift
-	psurf "$@" > out 2> err
-	rc=$?
-	[ $rc -eq 1 ] || fail "exit $rc for: $*"
-	[ -s out ] && fail "output written for: $*"
-	grep -q "^psurf: .*$frag" err || fail "message '$(cat err)' lacks '$frag'"
-}
+bad() { refused psurf "$@"; }   # message fragment, arguments...
 bad "at s = 0.75, t = 0" m x 's' 't' 'sqrt(.5 - s)' 4 2
 bad "at s = 0.75, t = 0" m x 's' 't' 'sqrt(.5 - s)' 4 2 -smooth
 bad "y(s,t) expression" m x 's' ')' 't' 2 2
@@ -140,10 +127,6 @@ bad "-translate needs 3 numbers, got 1" m x 's' 't' '0' 2 2 -translate 1 -smooth
 psurf m x 's' 't' 2 2 > out 2> err
 [ $? -eq 1 ] && grep -q "7 operands expected (material name 'x(s,t)' 'y(s,t)' 'z(s,t)' m n), got 6" err ||
 	fail "too few arguments: $(cat err)"
-psurf -h > help || fail "-h"
-psurf --help > help2 && cmp -s help help2 || fail "--help"
-for o in -e -f -translate -smooth; do
-	grep -q -- "^  $o .*[a-z]" help || fail "--help lacks $o"
-done
+help_lists psurf -e -f -translate -smooth
 
 [ $fails -eq 0 ]

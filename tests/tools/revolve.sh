@@ -2,15 +2,8 @@
 # revolve: the primitives genrev's rules give for profiles worked out by
 # hand, radii against awk's sine, moved output, and bad input refused with
 # nothing written.
-set -u
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$dir" || exit 2
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-# primitives as one line each: "type name reals..."
-flat() { awk 'BEGIN { RS = "" } !/^#/ { s = $1 " " $2 " " $3
-	for (i = 7; i <= NF; i++) s = s " " $i; print s }' "$1"; }
+. "$TOP/tests/tools/lib.sh"
+cd "$tmp" || exit 2
 
 # a closed can: base (r 0 -> 1 at z 0), wall (z 0 -> 1 at r 1), lid
 # (r 1 -> 0 at z 1); every normal out of the solid
@@ -65,14 +58,7 @@ printf 'void plastic m 0 0 5 .5 .5 .5 0 0\nvoid light l 0 0 3 9 9 9\nl sphere s 
 vtrace -vp 0 -5 .5 -x 8 -y 8 -o can.hdr lit.rad can.rad || fail "vtrace can"
 
 # bad input: one message, exit 1, nothing on the standard output
-bad() {   # message fragment, arguments...
-	frag=$1; shift
-	revolve "$@" > out 2> err
-	rc=$?
-	[ $rc -eq 1 ] || fail "exit $rc for: $*"
-	[ -s out ] && fail "output written for: $*"
-	grep -q "^revolve: .*$frag" err || fail "message '$(cat err)' lacks '$frag'"
-}
+bad() { refused revolve "$@"; }   # message fragment, arguments...
 bad "is negative at t = 0.75" m x 't' '1 - 2*t' 4
 bad "nseg" m x 't' 't' 0
 bad "nseg" m x 't' 't' 2x
@@ -91,10 +77,6 @@ revolve m x 't' 't' 2 -translate 1 2 3 -smooth | sed 1d > new.rad &&
 	revolve m x 't' 't' 2 -t 1 2 3 -s 2> err | sed 1d > old.rad &&
 	cmp -s new.rad old.rad && grep -q "^revolve: -s is an old name: use -smooth$" err ||
 	fail "old -t -s"
-revolve -h > help || fail "-h"
-revolve --help > help2 && cmp -s help help2 || fail "--help"
-for o in -e -f -translate -smooth; do
-	grep -q -- "^  $o .*[a-z]" help || fail "--help lacks $o"
-done
+help_lists revolve -e -f -translate -smooth
 
 [ $fails -eq 0 ]

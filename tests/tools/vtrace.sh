@@ -1,12 +1,8 @@
 #!/bin/sh
 # vtrace: pictures of the right size in every format, thread-count
 # independence, and bad input refused with file:line and exit 1.
-set -u
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$dir" || exit 2
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$TOP/tests/tools/lib.sh"
+cd "$tmp" || exit 2
 # the pixels of an HDR picture: what follows the resolution line
 pixels() { tail -c +$(($(grep -a -b -m1 '^-Y' "$1" | cut -d: -f1) + 1)) "$1"; }
 
@@ -183,13 +179,9 @@ grep -q "vtrace: -vp needs 3 numbers, got 2" err || fail "-vp count message"
 vtrace -vtl -o u.hdr s.rad 2> err; [ $? -eq 1 ] || fail "-vtl accepted"
 vtrace -o u.hdr missing.rad 2> err; [ $? -eq 2 ] || fail "missing file status"
 grep -q "cannot open 'missing.rad'" err || fail "missing file message"
-vtrace -h > help.txt || fail "-h"
-grep -q '^usage: vtrace' help.txt || fail "-h text"
-vtrace --help > help.txt || fail "--help"
-for o in -o -format -exposure -x -y -vp -vd -vu -vh -vv -vf -samples -threads -ab -ad -av -st -ls \
-    -lr -lw -seed -simulate -allow-commands -stats -defaults; do
-	grep -q -- "^  $o" help.txt || fail "--help lacks $o"
-done
+help_lists vtrace -o -format -exposure -x -y -vp -vd -vu -vh -vv -vf -samples \
+	-threads -ab -ad -av -st -ls -lr -lw -seed -simulate -allow-commands -stats \
+	-defaults -rays
 
 [ $fails -eq 0 ] && echo "vtrace: all checks passed"
 [ $fails -eq 0 ]

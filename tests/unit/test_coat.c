@@ -8,6 +8,7 @@
  * and the meter's own mirror integral.
  */
 #include "testutil.h"
+#include "testutil_paints.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -21,22 +22,6 @@
 #include "colour/lab.h"
 #include "cubature/cub.h"
 #include "meter/meter.h"
-
-static void
-read_paints(flop_set *set)
-{
-	const char *path =
-		test_path("tests/data/paints/derived_multiangle_lab.csv");
-	FILE *fp = fopen(path, "r");
-	err_rec e;
-
-	assert_non_null(fp);
-	err_clear(&e);
-	flop_set_init(set);
-	if (flop_read(fp, path, 0, set, &e) != ERR_OK)
-		fail_msg("%s:%ld: %s", e.file, e.line, e.msg);
-	fclose(fp);
-}
 
 /* The base coat of sample s (lngamma through 15/45/110, sRGB, peak). */
 static void
@@ -104,7 +89,7 @@ test_instrument_geometry(void **state)
 
 	(void)state;
 	err_clear(&e);
-	read_paints(&set);
+	test_read_paints(&set);
 	for (i = 0; i < set.n; i++) {
 		flop_base b;
 		coat c;
@@ -154,7 +139,7 @@ test_reciprocity(void **state)
 
 	(void)state;
 	err_clear(&e);
-	read_paints(&set);
+	test_read_paints(&set);
 	base_of(&set.s[3], &b);
 	for (f = 0; f < 3; f++)
 		for (s = 0; s < 2; s++) {

@@ -6,6 +6,7 @@
  * diffuser.
  */
 #include "testutil.h"
+#include "testutil_paints.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -28,23 +29,6 @@ read_text(const char *text, int flags, flop_set *set, err_rec *e)
 	rc = flop_read(fp, "t.csv", flags, set, e);
 	fclose(fp);
 	return rc;
-}
-
-static void
-read_paints(flop_set *set)
-{
-	const char *path =
-		test_path("tests/data/paints/derived_multiangle_lab.csv");
-	FILE *fp = fopen(path, "r");
-	err_rec e;
-
-	assert_non_null(fp);
-	err_clear(&e);
-	flop_set_init(set);
-	if (flop_read(fp, path, 0, set, &e) != ERR_OK)
-		fail_msg("%s:%ld: %s", e.file, e.line, e.msg);
-	fclose(fp);
-	assert_int_equal(set->n, 17);
 }
 
 /* ---- interpolants ------------------------------------------------------------- */
@@ -289,7 +273,7 @@ test_holdout_oracle(void **state)
 	int i, j;
 
 	(void)state;
-	read_paints(&set);
+	test_read_paints(&set);
 	for (c = 0; c < sizeof cases / sizeof cases[0]; c++) {
 		double sum25 = 0, sum75 = 0;
 		int n = 0;
@@ -332,7 +316,7 @@ test_paints_monotone(void **state)
 	int i, k, kind;
 
 	(void)state;
-	read_paints(&set);
+	test_read_paints(&set);
 	for (i = 0; i < set.n; i++)
 		for (kind = 0; kind < 2; kind++) {
 			flop_curve c;
@@ -398,7 +382,7 @@ test_sample_index(void **state)
 	flop_sample s;
 
 	(void)state;
-	read_paints(&set);
+	test_read_paints(&set);
 	/* silver-metallic-paint: L* 108.56, 40.91, 8.72; by hand with bc -l */
 	assert_string_equal(set.s[0].name, "silver-metallic-paint");
 	assert_int_equal(flop_sample_index(&set.s[0], NULL, &fi, &measured, &e),
@@ -661,7 +645,7 @@ test_default_exact_on_paints(void **state)
 	int i, j, k, checked = 0;
 
 	(void)state;
-	read_paints(&set);
+	test_read_paints(&set);
 	for (i = 0; i < set.n; i++) {
 		const flop_sample *s = &set.s[i];
 		flop_curve c, q;
@@ -850,7 +834,7 @@ test_holdout_default_beats_paper(void **state)
 	err_clear(&e);
 	memset(pools, 0, sizeof pools);
 	assert_int_equal(lab_space_init(&sp, "d65/10", "srgb", &e), ERR_OK);
-	read_paints(&set);
+	test_read_paints(&set);
 	for (d = 0; d < 2; d++) {
 		n = d == 0 ? set.n : 300;
 		for (i = 0; i < n; i++) {
