@@ -1,6 +1,6 @@
 /*
- * fit.h -- from appearance readings to model parameters, and from a
- * material to the Radiance primitive that renders it.
+ * fit.h -- from appearance readings to model parameters, and the plan of
+ * a fit: what it solves, matches and reports.
  *
  * A fit solves one or two free quantities of a material -- its
  * specularity or any model parameter, usually the roughness -- so that
@@ -34,12 +34,8 @@
  * not monotone near the root, or a target that is not a finite number.  A
  * reading that spends its budget is ERR_LIMIT.
  *
- * The Radiance side (radout/radw.h does the writing): ward-gmd is
- * Radiance's own plastic or metal (plastic2 / metal2 when anisotropic).
- * Models Radiance lacks become plasfunc or metfunc with a function of the
- * shipped cal/ files -- phong.cal (phong), ward.cal (ward, ward_duer),
- * microfacet.cal (cook_torrance, ggx) -- and the parameters as real
- * arguments A5 .. after R G B spec, so no per-material file is needed.
+ * The Radiance material of a fitted instance: radout/radw.h
+ * (radw_brdf_material).
  */
 #ifndef GONIO_FIT_H
 #define GONIO_FIT_H
@@ -122,22 +118,62 @@ int fit_solve(const brdf_inst *start, const fit_target *t, int n,
 int fit_targets_like(const brdf_inst *ref, const meter_instrument *const *ins,
 	int n, const fit_opts *o, fit_target *t, meter_reading *r, err_rec *e);
 
-/* ---- Radiance materials --------------------------------------------- */
+/* ---- fit plans -------------------------------------------------------- */
+
+/* What a fit solves and, for a cross-model equivalence, matches. */
+typedef struct fit_plan {
+	int nfree;
+	int which[FIT_MAX_FREE];        /* as fit_quantity_find */
+	const meter_instrument *match[FIT_MAX_FREE];    /* like: whose
+	                                   readings of the reference are the
+	                                   targets */
+	int nmatch;
+} fit_plan;
 
 /*
- * How b is written: *type is the Radiance material type; for plasfunc and
- * metfunc, *file and *func name the shipped .cal file and function (NULL
- * otherwise), and args[0..*nargs-1] (at most 8) are the reals after
- * R G B spec -- A5 .. for the function, rough (and urough, vrough) for
- * plastic and metal.  u is the tangent of anisotropic lobes (the alpha_x
- * axis), in world coordinates; NULL means (1, 0, 0).
+ * The free quantities: those of fit_list (comma-separated names, as
+ * fit_quantity_find) or else one per target -- the roughness for one (and
+ * for like, targets from a reference's readings), the specularity and the
+ * roughness for two.  With like, the instruments match[0..nmatch-1], or
+ * by default d523-60 for one quantity and d523-20, d523-60 for two.  The
+ * quantities must be as many as the targets (like: the instruments);
+ * ERR_INPUT names what disagrees, and refuses targets with like and
+ * match instruments without it.
  */
-int fit_radiance_form(const brdf_inst *b, const double u[3],
-	const char **type, const char **file, const char **func,
-	double *args, int *nargs, err_rec *e);
+int fit_plan_make(const brdf_model *m, const char *fit_list, int ntargets,
+	int like, const meter_instrument *const *match, int nmatch,
+	fit_plan *p, err_rec *e);
 
-/* Write b as Radiance material id (one primitive, modifier void). */
-int fit_write_material(FILE *fp, const brdf_inst *b, const char *id,
-	const double u[3], err_rec *e);
+/* Search the plan's quantity name in [lo, hi] (glossfit -range). */
+int fit_plan_range(const fit_plan *p, const brdf_model *m, const char *name,
+	double lo, double hi, fit_opts *o, err_rec *e);
+
+/* The instruments reported when there are no targets and none are named:
+ * d523-20, d523-60, d523-85 (at most max); returns how many. */
+int fit_report_default(const meter_instrument **ins, int max);
+
+/* The meter options of readings reported beside a fit: o's weighting,
+ * Fresnel scaling and budget, integrated to 1e-9 relative and tol / 10
+ * absolute, finer than the fit accepts. */
+void fit_report_opts(const fit_opts *o, meter_opts *mo);
+
+/* Readings of b on ins[0..n-1] at the report tolerances into r, their
+ * model evaluations added to *evals; ERR_LIMIT when one does not
+ * converge within the budget. */
+int fit_report(const brdf_inst *b, const meter_instrument *const *ins, int n,
+	const fit_opts *o, meter_reading *r, long *evals, err_rec *e);
+
+/*
+ * The regions of b's reading on ins at the report tolerances, as text:
+ * fit_write_regions the outer integral's regions (the lobe's share of the
+ * flux), fit_write_inner_regions those of the inner integral at the outer
+ * point at_deg (degrees in the aperture); bounds in degrees, a header of
+ * comment lines.  ERR_SYSTEM when fp refuses a write.
+ */
+int fit_write_regions(FILE *fp, const brdf_inst *b,
+	const meter_instrument *ins, const fit_opts *o, err_rec *e);
+int fit_write_inner_regions(FILE *fp, const brdf_inst *b,
+	const meter_instrument *ins, const fit_opts *o, const double at_deg[2],
+	err_rec *e);
 
 #endif

@@ -19,20 +19,49 @@ write_failed(err_rec *e)
 		strerror(errno));
 }
 
-/* A word Radiance reads back as one token. */
+/* A character that may not stand at position first (1) or later (0) of
+ * a word. */
+static int
+word_bad(char c, int first)
+{
+	return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' ||
+		c == '\f' || c == '"' || c == '\'' || c == '!' ||
+		(first && c == '#');
+}
+
 int
-radw_check_word(const char *what, const char *s, err_rec *e)
+radw_word_ok(const char *s)
 {
 	const char *p;
 
 	if (s == NULL || *s == '\0')
-		return err_set(e, ERR_INPUT, "empty %s", what);
+		return 0;
 	for (p = s; *p != '\0'; p++)
-		if (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r' ||
-		    *p == '\v' || *p == '\f' || *p == '"' || *p == '\'' ||
-		    *p == '!')
-			return err_set(e, ERR_INPUT, "%s '%s' contains whitespace, "
-				"a quote or '!'", what, s);
+		if (word_bad(*p, p == s))
+			return 0;
+	return 1;
+}
+
+void
+radw_word_make(const char *s, char *out, size_t size)
+{
+	size_t i;
+
+	snprintf(out, size, "%s", s != NULL && *s != '\0' ? s : "_");
+	for (i = 0; out[i] != '\0'; i++)
+		if (word_bad(out[i], i == 0))
+			out[i] = '_';
+}
+
+/* A word Radiance reads back as one token. */
+int
+radw_check_word(const char *what, const char *s, err_rec *e)
+{
+	if (s == NULL || *s == '\0')
+		return err_set(e, ERR_INPUT, "empty %s", what);
+	if (!radw_word_ok(s))
+		return err_set(e, ERR_INPUT, "%s '%s' contains whitespace, "
+			"a quote or '!', or begins with '#'", what, s);
 	return ERR_OK;
 }
 

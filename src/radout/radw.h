@@ -33,9 +33,20 @@
 #include <stdio.h>
 
 #include "base/err.h"
+#include "models/brdf.h"
 
 /* Largest number of string or real arguments a primitive may have. */
 #define RADW_MAX_ARGS 256
+
+/* 1 when s reads back as one Radiance word: not empty, no whitespace,
+ * quote or '!', and no '#' first (where a modifier starts a line, that
+ * is a comment).  The writers refuse identifiers and strings that are
+ * not. */
+int radw_word_ok(const char *s);
+
+/* s as such a word in out (size > 1): each character radw_word_ok
+ * refuses replaced by '_', "_" for an empty s; truncated to fit. */
+void radw_word_make(const char *s, char *out, size_t size);
 
 /* The check every writer applies to a modifier, type, identifier or
  * string: what names it in the message ("material", "name"). */
@@ -82,5 +93,29 @@ typedef struct radw_brtd {
 /* BRTDfunc with modifier void.  Expressions may contain no whitespace
  * (write "0.1*Rdot", not "0.1 * Rdot"): Radiance splits strings there. */
 int radw_brtdfunc(FILE *fp, const char *id, const radw_brtd *b, err_rec *e);
+
+/*
+ * A model instance as a Radiance material.  ward-gmd is Radiance's own
+ * plastic or metal (plastic2 / metal2 when anisotropic).  Models Radiance
+ * lacks become plasfunc or metfunc with a function of the shipped cal/
+ * files -- phong.cal (phong), ward.cal (ward, ward_duer), microfacet.cal
+ * (cook_torrance, ggx) -- and the parameters as real arguments A5 ..
+ * after R G B spec, so no per-material file is needed.
+ *
+ * radw_brdf_form says how b is written: *type is the Radiance material
+ * type; for plasfunc and metfunc, *file and *func name the shipped .cal
+ * file and function (NULL otherwise), and args[0..*nargs-1] (at most 8)
+ * are the reals after R G B spec -- A5 .. for the function, rough (and
+ * urough, vrough) for plastic and metal.  u is the tangent of anisotropic
+ * lobes (the alpha_x axis), in world coordinates; NULL means (1, 0, 0).
+ */
+int radw_brdf_form(const brdf_inst *b, const double u[3],
+	const char **type, const char **file, const char **func,
+	double *args, int *nargs, err_rec *e);
+
+/* Write b as Radiance material id (one primitive, modifier void), after a
+ * comment naming the .cal file it needs, if any. */
+int radw_brdf_material(FILE *fp, const brdf_inst *b, const char *id,
+	const double u[3], err_rec *e);
 
 #endif

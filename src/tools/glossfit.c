@@ -35,42 +35,6 @@ typedef struct options {
 	int human;
 } options;
 
-/* Instruments named in a comma-separated list. */
-static int
-instrument_list(const char *opt, const char *list,
-	const meter_instrument **out, int max, int *n)
-{
-	char buf[512], *tok, *save = NULL;
-
-	*n = 0;
-	if (strlen(list) >= sizeof buf) {
-		fprintf(stderr, "%s: %s list too long\n", prog, opt);
-		return 1;
-	}
-	strcpy(buf, list);
-	for (tok = strtok_r(buf, ",", &save); tok != NULL;
-	    tok = strtok_r(NULL, ",", &save)) {
-		const meter_instrument *m = meter_instrument_find(tok);
-
-		if (m == NULL) {
-			fprintf(stderr, "%s: %s: unknown instrument '%s' (try "
-			    "-list)\n", prog, opt, tok);
-			return 1;
-		}
-		if (*n == max) {
-			fprintf(stderr, "%s: %s: at most %d instruments\n", prog,
-			    opt, max);
-			return 1;
-		}
-		out[(*n)++] = m;
-	}
-	if (*n == 0) {
-		fprintf(stderr, "%s: %s names no instrument\n", prog, opt);
-		return 1;
-	}
-	return 0;
-}
-
 /* -t id value */
 static int
 opt_target(const tool_opt *o, char **arg, err_rec *e)
@@ -313,148 +277,70 @@ print_human(const brdf_inst *b, const fit_result *fr, const report *rp,
 	printf("%ld model evaluations in %ld readings\n", evals, readings);
 }
 
+/* Open path in the run's batch and write it through write (the material,
+ * the regions); 0 or the exit status after a message.  Nothing lands
+ * until the batch is committed. */
 static int
-write_material(afile_batch *outs, const options *op, int argc, char **argv,
-	const brdf_inst *b, const report *rp)
+write_file(afile_batch *outs, const char *path, const options *op,
+	const brdf_inst *b, const report *rp, int argc, char **argv,
+	int (*write)(FILE *, const options *, const brdf_inst *,
+	const report *, int, char **, err_rec *))
 {
-	const char *type, *file, *func;
-	double args[8];
-	int nargs, k, rc;
-	char line[2048];
-	size_t len = 0;
 	afile *af;
 	err_rec e;
 
 	err_clear(&e);
-	if ((rc = fit_radiance_form(b, op->u, &type, &file, &func, args, &nargs,
-	    &e)) != ERR_OK)
+	if ((af = afile_batch_open(outs, path, &e)) == NULL ||
+	    write(af->fp, op, b, rp, argc, argv, &e) != ERR_OK)
 		return tool_fail(prog, &e);
-	if ((af = afile_batch_open(outs, op->out, &e)) == NULL)
-		return tool_fail(prog, &e);
-	for (k = 0; k < argc && len < sizeof line; k++)
-		len += (size_t)snprintf(line + len, sizeof line - len, "%s%s",
-		    k ? " " : "", argv[k]);
-	rc = radw_comment(af->fp, line, &e);
-	for (k = 0; rc == ERR_OK && k < rp->n; k++) {
-		char buf[256];
+	return 0;
+}
 
+/* The material, after comments: the command, the readings. */
+static int
+material(FILE *fp, const options *op, const brdf_inst *b, const report *rp,
+	int argc, char **argv, err_rec *e)
+{
+	char *cmd = tool_command_line(prog, argc, argv), buf[256];
+	int k, rc;
+
+	if (cmd == NULL)
+		return err_set(e, ERR_NOMEM, "out of memory");
+	rc = radw_comment(fp, cmd, e);
+	free(cmd);
+	for (k = 0; rc == ERR_OK && k < rp->n; k++) {
 		snprintf(buf, sizeof buf, "%s%s %.4f", rp->ins[k]->title,
 		    rp->ins[k]->kind == METER_HAZE && op->fo.meter.haze_sum ?
 		    ", both sides added," : "", rp->r[k].value);
 		if (!isnan(rp->target[k]))
 			snprintf(buf + strlen(buf), sizeof buf - strlen(buf),
 			    " (target %g)", rp->target[k]);
-		rc = radw_comment(af->fp, buf, &e);
-	}
-	if (rc == ERR_OK && file != NULL) {
-		snprintf(line, sizeof line, "%s: %s of %s, found on RAYPATH "
-		    "(gonio's cal folder)", b->model->name, func, file);
-		rc = radw_comment(af->fp, line, &e);
+		rc = radw_comment(fp, buf, e);
 	}
 	if (rc == ERR_OK)
-		rc = fit_write_material(af->fp, b, op->name ? op->name : "material",
-		    op->u, &e);
-	return rc == ERR_OK ? 0 : tool_fail(prog, &e);
+		rc = radw_brdf_material(fp, b, op->name ? op->name : "material",
+		    op->u, e);
+	return rc;
 }
 
-/* Regions as rows: tangent-plane bounds in degrees, share, error. */
-static void
-write_region_rows(FILE *fp, const meter_region *reg, size_t n)
-{
-	size_t i;
-
-	for (i = 0; i < n; i++)
-		fprintf(fp, "%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.3g\n",
-		    atan(reg[i].lo[0]) / NUM_DEGREE,
-		    atan(reg[i].hi[0]) / NUM_DEGREE,
-		    atan(reg[i].lo[1]) / NUM_DEGREE,
-		    atan(reg[i].hi[1]) / NUM_DEGREE, reg[i].val, reg[i].err);
-}
-
-/* Outer regions of the first reported instrument's flux, in degrees. */
+/* The regions of the first reported reading. */
 static int
-write_regions(afile_batch *outs, const options *op, const brdf_inst *b,
-	const meter_instrument *ins)
+regions(FILE *fp, const options *op, const brdf_inst *b, const report *rp,
+	int argc, char **argv, err_rec *e)
 {
-	meter_opts mo = op->fo.meter;
-	meter_work w;
-	meter_region *reg = NULL;
-	size_t n = 0;
-	double flux;
-	int outer_src, rc;
-	afile *af;
-	err_rec e;
-
-	err_clear(&e);
-	mo.rel_tol = 1e-9;
-	mo.abs_tol = 0.1 * op->fo.tol;
-	meter_work_init(&w);
-	rc = meter_flux_regions(&ins->geom, ins->offset, b, &mo, &w, &reg, &n,
-	    &outer_src, &flux, &e);
-	meter_work_free(&w);
-	if (rc == ERR_OK && (af = afile_batch_open(outs, op->regions, &e)) ==
-	    NULL)
-		rc = e.code;
-	if (rc == ERR_OK) {
-		/* the diffuse part is integrated apart: the regions carry the
-		 * lobe's share of the flux */
-		fprintf(af->fp, "# %s, receptor at offset %g: outer integral over "
-		    "the %s, %zu regions with the lobe's share of the flux %.9g\n", ins->id, ins->offset,
-		    outer_src ? "source" : "receptor", n, flux);
-		fprintf(af->fp, "# x_lo\tx_hi\ty_lo\ty_hi (degrees in the "
-		    "aperture, x in the plane of incidence)\tflux\terror\n");
-		write_region_rows(af->fp, reg, n);
-	}
-	free(reg);
-	return rc == ERR_OK ? 0 : tool_fail(prog, &e);
+	(void)argc;
+	(void)argv;
+	return fit_write_regions(fp, b, rp->ins[0], &op->fo, e);
 }
 
-/* Inner regions of one inner integral of the same flux, in degrees. */
 static int
-write_inner_regions(afile_batch *outs, const options *op, const brdf_inst *b,
-	const meter_instrument *ins)
+inner_regions(FILE *fp, const options *op, const brdf_inst *b,
+	const report *rp, int argc, char **argv, err_rec *e)
 {
-	meter_opts mo = op->fo.meter;
-	meter_work w;
-	meter_region *reg = NULL;
-	meter_inner in;
-	size_t n = 0;
-	double at[2];
-	int rc;
-	afile *af;
-	err_rec e;
-
-	err_clear(&e);
-	mo.rel_tol = 1e-9;
-	mo.abs_tol = 0.1 * op->fo.tol;
-	at[0] = tan(op->inner_at[0] * NUM_DEGREE);
-	at[1] = tan(op->inner_at[1] * NUM_DEGREE);
-	meter_work_init(&w);
-	rc = meter_inner_regions(&ins->geom, ins->offset, b, &mo, at, &w, &reg,
-	    &n, &in, &e);
-	meter_work_free(&w);
-	if (rc == ERR_OK && (af = afile_batch_open(outs, op->inner_regions,
-	    &e)) == NULL)
-		rc = e.code;
-	if (rc == ERR_OK) {
-		const char *inner = in.inner_is_receptor ? "receptor" : "source";
-
-		fprintf(af->fp, "# %s, receptor at offset %g: inner integral over "
-		    "the %s for the %s point (%g, %g) deg, %zu regions adding "
-		    "up to %.9g (error %.3g)\n", ins->id, ins->offset, inner,
-		    in.inner_is_receptor ? "source" : "receptor",
-		    op->inner_at[0], op->inner_at[1], n, in.val, in.err);
-		fprintf(af->fp, "# mirror %.9g %.9g deviation %.6g %.6g "
-		    "(degrees)\n", atan(in.mirror[0]) / NUM_DEGREE,
-		    atan(in.mirror[1]) / NUM_DEGREE,
-		    atan(in.width[0]) / NUM_DEGREE,
-		    atan(in.width[1]) / NUM_DEGREE);
-		fprintf(af->fp, "# x_lo\tx_hi\ty_lo\ty_hi (degrees in the "
-		    "%s, x in the plane of incidence)\tshare\terror\n", inner);
-		write_region_rows(af->fp, reg, n);
-	}
-	free(reg);
-	return rc == ERR_OK ? 0 : tool_fail(prog, &e);
+	(void)argc;
+	(void)argv;
+	return fit_write_inner_regions(fp, b, rp->ins[0], &op->fo, op->inner_at,
+	    e);
 }
 
 /* ---- main ------------------------------------------------------------- */
@@ -462,13 +348,16 @@ write_inner_regions(afile_batch *outs, const options *op, const brdf_inst *b,
 int
 main(int argc, char **argv)
 {
+	/* static: the signal handler reads it until exit */
+	static afile_batch outs;
 	options op;
 	brdf_inst b, ref;
 	fit_result fr;
+	fit_plan plan;
 	report rp;
-	int which[FIT_MAX_FREE], nfree, k, j, rc;
+	const meter_instrument *mi[MAX_REPORT];
+	int nm = 0, k, rc;
 	long evals = 0, readings = 0;
-	static afile_batch outs;
 	err_rec e;
 
 	memset(&op, 0, sizeof op);
@@ -481,106 +370,34 @@ main(int argc, char **argv)
 	if (rc != 0)
 		return rc;
 	err_clear(&e);
-	if (tool_material_make(&op.tm, &b, &e) != ERR_OK)
-		return tool_fail(prog, &e);
-	if (op.have_like && op.nt > 0) {
-		fprintf(stderr, "%s: -like takes its targets from the reference "
-		    "(-match), not -t\n", prog);
-		return 1;
-	}
-	if (op.match_list != NULL && !op.have_like) {
-		fprintf(stderr, "%s: -match needs -like\n", prog);
-		return 1;
-	}
 	if (op.out != NULL && op.fo.meter.fresnel_scale) {
 		fprintf(stderr, "%s: -F measures a lobe scaled by the Fresnel "
 		    "factor of each meter angle, which no Radiance material "
 		    "has: no -o with -F\n", prog);
 		return 1;
 	}
-
-	/* free quantities */
-	nfree = op.have_like ? 0 : op.nt;
-	if (op.fit_list != NULL) {
-		char buf[256], *tok, *save = NULL;
-
-		if (strlen(op.fit_list) >= sizeof buf) {
-			fprintf(stderr, "%s: -fit list too long\n", prog);
-			return 1;
-		}
-		strcpy(buf, op.fit_list);
-		nfree = 0;
-		for (tok = strtok_r(buf, ",", &save); tok != NULL;
-		    tok = strtok_r(NULL, ",", &save)) {
-			if (nfree == FIT_MAX_FREE) {
-				fprintf(stderr, "%s: -fit: at most %d quantities\n",
-				    prog, FIT_MAX_FREE);
-				return 1;
-			}
-			if (fit_quantity_find(b.model, tok, &which[nfree++], &e))
-				return tool_fail(prog, &e);
-		}
-		if (nfree == 0) {
-			fprintf(stderr, "%s: -fit names nothing\n", prog);
-			return 1;
-		}
-	} else if (op.have_like) {
-		nfree = 1;
-		if (fit_quantity_find(b.model, "rough", &which[0], &e))
-			return tool_fail(prog, &e);
-	} else if (nfree == 1) {
-		if (fit_quantity_find(b.model, "rough", &which[0], &e))
-			return tool_fail(prog, &e);
-	} else if (nfree == 2) {
-		if (fit_quantity_find(b.model, "spec", &which[0], &e) ||
-		    fit_quantity_find(b.model, "rough", &which[1], &e))
-			return tool_fail(prog, &e);
-	}
+	if (tool_material_make(&op.tm, &b, &e) != ERR_OK ||
+	    (op.match_list != NULL && tool_instruments("-match", op.match_list,
+	    0, mi, FIT_MAX_FREE, &nm, &e) != ERR_OK) ||
+	    fit_plan_make(b.model, op.fit_list, op.nt, op.have_like, mi, nm,
+	    &plan, &e) != ERR_OK)
+		return tool_fail(prog, &e);
 	if (op.have_like) {
-		const meter_instrument *mi[FIT_MAX_FREE];
-		int nm;
-
 		inherit(&op.tm, &op.like);
-		if (tool_material_make(&op.like, &ref, &e) != ERR_OK)
+		if (tool_material_make(&op.like, &ref, &e) != ERR_OK ||
+		    fit_targets_like(&ref, plan.match, plan.nmatch, &op.fo, op.t,
+		    NULL, &e) != ERR_OK)
 			return tool_fail(prog, &e);
-		if (op.match_list == NULL)
-			op.match_list = nfree == 1 ? "d523-60" : "d523-20,d523-60";
-		if (instrument_list("-match", op.match_list, mi, FIT_MAX_FREE, &nm))
-			return 1;
-		if (nm != nfree) {
-			fprintf(stderr, "%s: %d quantit%s to fit but %d instrument%s "
-			    "to match\n", prog, nfree, nfree == 1 ? "y" : "ies", nm,
-			    nm == 1 ? "" : "s");
-			return 1;
-		}
-		if (fit_targets_like(&ref, mi, nm, &op.fo, op.t, NULL, &e))
+		op.nt = plan.nmatch;
+	}
+	for (k = 0; k < op.nrange; k++)
+		if (fit_plan_range(&plan, b.model, op.range_q[k], op.range[k][0],
+		    op.range[k][1], &op.fo, &e) != ERR_OK)
 			return tool_fail(prog, &e);
-		op.nt = nm;
-	}
-	if (nfree != op.nt) {
-		fprintf(stderr, "%s: %d quantit%s to fit but %d target%s\n", prog,
-		    nfree, nfree == 1 ? "y" : "ies", op.nt, op.nt == 1 ? "" : "s");
-		return 1;
-	}
-	for (k = 0; k < op.nrange; k++) {
-		int q;
-
-		if (fit_quantity_find(b.model, op.range_q[k], &q, &e))
-			return tool_fail(prog, &e);
-		for (j = 0; j < nfree && which[j] != q; j++)
-			;
-		if (j == nfree) {
-			fprintf(stderr, "%s: -range: %s is not being fitted\n", prog,
-			    op.range_q[k]);
-			return 1;
-		}
-		op.fo.lo[j] = op.range[k][0];
-		op.fo.hi[j] = op.range[k][1];
-	}
-
 	memset(&fr, 0, sizeof fr);
-	if (nfree > 0) {
-		if (fit_solve(&b, op.t, nfree, which, &op.fo, &fr, &e) != ERR_OK)
+	if (plan.nfree > 0) {
+		if (fit_solve(&b, op.t, plan.nfree, plan.which, &op.fo, &fr,
+		    &e) != ERR_OK)
 			return tool_fail(prog, &e);
 		b = fr.material;
 		evals = fr.evals;
@@ -588,53 +405,37 @@ main(int argc, char **argv)
 	}
 
 	/* the readings to report: the targets, then -i */
-	rp.n = 0;
-	for (k = 0; k < op.nt; k++) {
-		rp.ins[rp.n] = op.t[k].ins;
-		rp.target[rp.n] = op.t[k].value;
-		rp.r[rp.n++] = fr.reading[k];
+	for (rp.n = 0; rp.n < op.nt; rp.n++) {
+		rp.ins[rp.n] = op.t[rp.n].ins;
+		rp.target[rp.n] = op.t[rp.n].value;
+		rp.r[rp.n] = fr.reading[rp.n];
 	}
-	if (op.report_list != NULL || rp.n == 0) {
-		const meter_instrument *mi[MAX_REPORT];
-		meter_opts mo = op.fo.meter;
-		meter_work w;
-		int nm;
-
-		if (instrument_list("-i", op.report_list ? op.report_list :
-		    "d523-20,d523-60,d523-85", mi, MAX_REPORT - rp.n, &nm))
-			return 1;
-		mo.rel_tol = 1e-9;
-		mo.abs_tol = 0.1 * op.fo.tol;
-		meter_work_init(&w);
-		for (k = 0; k < nm; k++) {
-			meter_reading *r = &rp.r[rp.n];
-
-			rc = meter_read(mi[k], NULL, &b, &mo, &w, r, &e);
-			if (rc == ERR_OK && r->status != CUB_CONVERGED)
-				rc = err_set(&e, ERR_LIMIT, "%s: %s", mi[k]->id,
-				    r->note);
-			if (rc != ERR_OK) {
-				meter_work_free(&w);
-				return tool_fail(prog, &e);
-			}
-			evals += r->evals;
-			readings++;
-			rp.ins[rp.n] = mi[k];
-			rp.target[rp.n++] = NUM_NAN;
-		}
-		meter_work_free(&w);
+	nm = 0;
+	if (op.report_list != NULL)
+		rc = tool_instruments("-i", op.report_list, 0, mi,
+		    MAX_REPORT - rp.n, &nm, &e);
+	else if (rp.n == 0)
+		nm = fit_report_default(mi, MAX_REPORT);
+	if (rc == ERR_OK)
+		rc = fit_report(&b, mi, nm, &op.fo, rp.r + rp.n, &evals, &e);
+	if (rc != ERR_OK)
+		return tool_fail(prog, &e);
+	for (k = 0; k < nm; k++, rp.n++) {
+		rp.ins[rp.n] = mi[k];
+		rp.target[rp.n] = NUM_NAN;
 	}
-	fr.nfree = nfree;
+	readings += nm;
+	fr.nfree = plan.nfree;
 
 	/* the material and the regions land together or not at all */
 	afile_batch_init(&outs);
 	tool_guard_outputs(&outs);
-	if ((op.out != NULL &&
-	    (rc = write_material(&outs, &op, argc, argv, &b, &rp))) ||
-	    (op.regions != NULL &&
-	    (rc = write_regions(&outs, &op, &b, rp.ins[0]))) ||
-	    (op.inner_regions != NULL &&
-	    (rc = write_inner_regions(&outs, &op, &b, rp.ins[0])))) {
+	if ((op.out != NULL && (rc = write_file(&outs, op.out, &op, &b, &rp,
+	    argc, argv, material))) ||
+	    (op.regions != NULL && (rc = write_file(&outs, op.regions, &op, &b,
+	    &rp, argc, argv, regions))) ||
+	    (op.inner_regions != NULL && (rc = write_file(&outs,
+	    op.inner_regions, &op, &b, &rp, argc, argv, inner_regions)))) {
 		afile_batch_abort(&outs);
 		return rc;
 	}

@@ -10,6 +10,7 @@
 #include "base/afile.h"
 #include "base/num.h"
 #include "base/parse.h"
+#include "fit/fit.h"
 #include "meter/meter.h"
 #include "tool.h"
 
@@ -59,48 +60,23 @@ static int
 select_instruments(const char *list, const geom_override *go,
 	selection *sel)
 {
-	char buf[512], *tok, *save = NULL;
+	const meter_instrument *mi[MAX_INSTR];
+	err_rec e;
 	int i;
 
-	sel->n = 0;
+	err_clear(&e);
 	if (list == NULL) {
-		for (i = 0; i < meter_instrument_count(); i++)
-			sel->ins[sel->n++] = *meter_instrument_at(i);
-	} else {
-		if (strlen(list) >= sizeof buf) {
-			fprintf(stderr, "%s: -i list too long\n", prog);
-			return 1;
-		}
-		strcpy(buf, list);
-		for (tok = strtok_r(buf, ",", &save); tok != NULL;
-		    tok = strtok_r(NULL, ",", &save)) {
-			const meter_instrument *m = meter_instrument_find(tok);
-
-			if (sel->n == MAX_INSTR) {
-				fprintf(stderr, "%s: too many instruments\n", prog);
-				return 1;
-			}
-			if (strcmp(tok, "custom") == 0) {
-				sel->ins[sel->n++] = meter_instrument_custom(
-				    go->have_offset ? go->offset : 0.0);
-				continue;
-			}
-			if (m == NULL) {
-				fprintf(stderr, "%s: unknown instrument '%s' "
-				    "(try -list)\n", prog, tok);
-				return 1;
-			}
-			sel->ins[sel->n++] = *m;
-		}
-		if (sel->n == 0) {
-			fprintf(stderr, "%s: -i names no instrument\n", prog);
-			return 1;
-		}
+		for (sel->n = 0; sel->n < meter_instrument_count(); sel->n++)
+			mi[sel->n] = meter_instrument_at(sel->n);
+	} else if (tool_instruments("-i", list, 1, mi, MAX_INSTR, &sel->n, &e) !=
+	    ERR_OK) {
+		return tool_fail(prog, &e);
 	}
 	for (i = 0; i < sel->n; i++) {
 		meter_instrument *m = &sel->ins[i];
-		err_rec e;
 
+		*m = mi[i] != NULL ? *mi[i] :
+		    meter_instrument_custom(go->have_offset ? go->offset : 0.0);
 		if (m->kind == METER_HAZE_INDEX) {
 			/* defined on the D523 instruments: only the sample's
 			 * turn and tilt and the standard apply */
@@ -157,8 +133,8 @@ fresnel_applied(const brdf_inst *b, const meter_opts *o)
 
 /* One reading per instrument; rows of text. */
 static int
-print_readings(FILE *fp, const selection *sel, const brdf_inst *b, const meter_opts *o,
-	int human, int *unconverged)
+print_readings(FILE *fp, const selection *sel, const brdf_inst *b,
+	const meter_opts *o, int human, int *unconverged)
 {
 	meter_work w;
 	err_rec e;
@@ -233,60 +209,29 @@ typedef struct sweep {
 	int scale;              /* 0 model default, 1 linear, 2 log */
 } sweep;
 
-/* Set the swept quantity on b; "spec" or a model parameter ("rough" is
- * the model's roughness parameter). */
+/* Whether the sweep of quantity which (as fit_quantity_find) is spaced
+ * logarithmically. */
 static int
-sweep_set(brdf_inst *b, const char *param, double v, err_rec *e)
+sweep_is_log(const brdf_model *m, const sweep *sw, int which)
 {
-	const brdf_model *m = b->model;
-	int k;
-
-	if (strcmp(param, "spec") == 0) {
-		b->spec = v;
-	} else {
-		k = strcmp(param, "rough") == 0 ? m->roughness :
-		    brdf_param_index(m, param);
-		if (k < 0)
-			return err_set(e, ERR_INPUT, "model '%s' has no "
-			    "parameter '%s' to sweep", m->name, param);
-		brdf_inst_set(b, k, v);
-		/* an isotropic sweep of alpha_x takes alpha_y along */
-		if (m->params[k].same_as < 0) {
-			int j;
-
-			for (j = 0; j < m->nparams; j++)
-				if (m->params[j].same_as == k &&
-				    !(b->set & (1u << j)))
-					b->p[j] = v;
-		}
-	}
-	return brdf_inst_finish(b, e);
-}
-
-static int
-sweep_is_log(const brdf_model *m, const sweep *sw)
-{
-	int k;
-
 	if (sw->scale != 0)
 		return sw->scale == 2;
-	if (strcmp(sw->param, "spec") == 0)
-		return 0;
-	k = strcmp(sw->param, "rough") == 0 ? m->roughness :
-	    brdf_param_index(m, sw->param);
-	return k >= 0 && m->params[k].log_scale;
+	return which != FIT_SPEC && m->params[which].log_scale;
 }
 
 static int
-print_sweep(FILE *fp, const selection *sel, const brdf_inst *base, const sweep *sw,
-	const meter_opts *o, int *unconverged)
+print_sweep(FILE *fp, const selection *sel, const brdf_inst *base,
+	const sweep *sw, const meter_opts *o, int *unconverged)
 {
-	int log_scale = sweep_is_log(base->model, sw), i;
 	meter_work w;
 	err_rec e;
 	long k;
-	int rc = 0;
+	int rc = 0, which, log_scale, i;
 
+	err_clear(&e);
+	if (fit_quantity_find(base->model, sw->param, &which, &e) != ERR_OK)
+		return tool_fail(prog, &e);
+	log_scale = sweep_is_log(base->model, sw, which);
 	if (log_scale && !(sw->lo > 0.0 && sw->hi > 0.0)) {
 		fprintf(stderr, "%s: a log sweep needs positive bounds "
 		    "(or -lin)\n", prog);
@@ -296,8 +241,8 @@ print_sweep(FILE *fp, const selection *sel, const brdf_inst *base, const sweep *
 		brdf_inst probe = *base;
 
 		err_clear(&e);
-		if (sweep_set(&probe, sw->param, sw->lo, &e) != ERR_OK ||
-		    sweep_set(&probe, sw->param, sw->hi, &e) != ERR_OK)
+		if (fit_set(&probe, which, sw->lo, &e) != ERR_OK ||
+		    fit_set(&probe, which, sw->hi, &e) != ERR_OK)
 			return tool_fail(prog, &e);
 	}
 	fprintf(fp, "%s", sw->param);
@@ -312,7 +257,7 @@ print_sweep(FILE *fp, const selection *sel, const brdf_inst *base, const sweep *
 		brdf_inst b = *base;
 
 		err_clear(&e);
-		if ((rc = sweep_set(&b, sw->param, v, &e)) != ERR_OK)
+		if ((rc = fit_set(&b, which, v, &e)) != ERR_OK)
 			break;
 		fprintf(fp, "%.9g", v);
 		for (i = 0; i < sel->n; i++) {
@@ -490,9 +435,9 @@ main(int argc, char **argv)
 	const tool_cmd cmd = { .prog = "glossmeter", .operands = "",
 		.about = "Standard gloss, haze and DOI readings of a reflection "
 		"model, integrated through the instruments' apertures.",
-		.shared = mat, .opts = opts, .more = "Geometry options reshape every selected "
-		"instrument (d4039 takes only -std, -rot and -tilt); given without "
-		"-i, they select custom." };
+		.shared = mat, .opts = opts, .more = "Geometry options reshape "
+		"every selected instrument (d4039 takes only -std, -rot and "
+		"-tilt); given without -i, they select custom." };
 
 	tool_material_init(&tm, "ward-gmd");
 	memset(&go, 0, sizeof go);

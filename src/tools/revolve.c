@@ -1,7 +1,7 @@
 /*
  * revolve -- a surface of revolution about the z axis as Radiance cones,
  * cups, cylinders, tubes and rings, from a profile z(t), r(t) written in
- * the .cal language (the scheme of Radiance's genrev).  With -s every
+ * the .cal language (the scheme of Radiance's genrev).  With -smooth every
  * cone, cup, cylinder and tube gets a texfunc (cal/revsmooth.cal) that
  * turns its normal smoothly into its neighbours', except across creases.
  */
@@ -11,14 +11,12 @@
 #include <string.h>
 
 #include "base/parse.h"
+#include "gen/gen.h"
 #include "tool.h"
 
 static const char *const prog = "revolve";
 
 #define MAX_SEGMENTS 1000000L
-/* Neighbouring segments whose normals differ by more than 60 degrees keep
- * the crease (a rim, the edge of a base). */
-#define CREASE_COS 0.5
 
 /* Primitive name.i of mat, or of its texture name.ti when tex. */
 static void
@@ -37,88 +35,11 @@ print_prim(const char *mat, int tex, const char *type, const char *name,
 		    k % 3 == 2 || k == n - 1 ? "\n" : "");
 }
 
-/* A segment's normal in the profile's (radial, z) plane, oriented as the
- * primitive written for it: (dz, -dr) normalised (outward for a cone or
- * cylinder, inward for a cup or tube, +z for a ring toward the axis). */
-typedef struct seg_normal {
-	int ok;                 /* a cone, cup, cylinder or tube was written
-				   (rings stay flat: creases for their
-				   neighbours) */
-	double m[2];            /* its own normal */
-	double n0[2], n1[2];    /* smoothed normals at its two ends */
-} seg_normal;
-
-static void
-blend(const double a[2], const double b[2], double out[2])
-{
-	double x = a[0] + b[0], y = a[1] + b[1], len = sqrt(x * x + y * y);
-
-	out[0] = x / len;
-	out[1] = y / len;
-}
-
-/* Segment normals and their smoothed end normals; segments 1..nseg. */
-static void
-smooth_normals(const double *z, const double *r, long nseg, double eps,
-	seg_normal *sn)
-{
-	long i;
-
-	for (i = 1; i <= nseg; i++) {
-		double dr = r[i] - r[i - 1], dz = z[i] - z[i - 1];
-		double len = sqrt(dr * dr + dz * dz);
-		seg_normal *s = &sn[i];
-
-		/* the main loop's tests, on the same values */
-		s->ok = fabs(dz) > eps && !(r[i] <= eps && r[i - 1] <= eps);
-		if (!s->ok)
-			continue;
-		s->m[0] = dz / len;
-		s->m[1] = -dr / len;
-		memcpy(s->n0, s->m, sizeof s->m);
-		memcpy(s->n1, s->m, sizeof s->m);
-	}
-	for (i = 1; i < nseg; i++) {
-		seg_normal *a = &sn[i], *b = &sn[i + 1];
-
-		if (a->ok && b->ok &&
-		    a->m[0] * b->m[0] + a->m[1] * b->m[1] >= CREASE_COS) {
-			blend(a->m, b->m, a->n1);
-			memcpy(b->n0, a->n1, sizeof a->n1);
-		}
-	}
-	/* Where a step ends on the axis the surface goes on as the step's
-	 * mirror image across it: a smooth pole has the axis as its normal,
-	 * a sharp apex keeps its crease. */
-	for (i = 1; i <= nseg; i++) {
-		seg_normal *s = &sn[i];
-		double mirror[2];
-
-		if (!s->ok)
-			continue;
-		mirror[0] = -s->m[0];
-		mirror[1] = s->m[1];
-		if (s->m[0] * mirror[0] + s->m[1] * mirror[1] < CREASE_COS)
-			continue;
-		if (r[i - 1] <= eps)
-			blend(s->m, mirror, s->n0);
-		if (r[i] <= eps)
-			blend(s->m, mirror, s->n1);
-	}
-}
-
-static int
-smoothed(const seg_normal *s)
-{
-	return s->n0[0] != s->m[0] || s->n0[1] != s->m[1] ||
-		s->n1[0] != s->m[0] || s->n1[1] != s->m[1];
-}
-
 /* The texfunc of segment i, name.ti, which its surface then takes as
  * modifier. */
 static void
 print_smooth(const char *mat, const char *name, long i, const double *off,
-	double z0, double z1, const seg_normal *s)
+	double z0, double z1, const gen_seg *s)
 {
 	printf("\n%s texfunc %s.t%ld\n4 rs_dx rs_dy rs_dz revsmooth.cal\n0\n8\n"
 	    "\t%.12g %.12g\n\t%.12g %.12g\n\t%.12g %.12g\n\t%.12g %.12g\n",
@@ -132,7 +53,8 @@ revolve_main(int argc, char **argv)
 	const char *names[2] = { "z(t) expression", "r(t) expression" };
 	const char *params[1] = { "t" };
 	double off[3] = { 0, 0, 0 }, *z = NULL, *r = NULL, scale = 0, eps;
-	seg_normal *sn = NULL;
+	gen_seg *sn = NULL;
+	char *line = NULL;
 	tool_gen g;
 	err_rec e;
 	long nseg, i;
@@ -195,10 +117,14 @@ revolve_main(int argc, char **argv)
 			    "segments", nseg);
 			goto fail;
 		}
-		smooth_normals(z, r, nseg, eps, sn);
+		gen_rev_normals(z, r, nseg, eps, sn);
 	}
 
-	tool_print_command(stdout, prog, argc, argv);
+	if ((line = tool_command_line(prog, argc, argv)) == NULL) {
+		rc = err_set(&e, ERR_NOMEM, "out of memory");
+		goto fail;
+	}
+	printf("# %s\n", line);
 	for (i = 1; i <= nseg; i++) {
 		double z0 = z[i - 1], z1 = z[i], r0 = r[i - 1], r1 = r[i], a[8];
 		int flat_z = fabs(z1 - z0) <= eps, flat_r = fabs(r1 - r0) <= eps;
@@ -225,7 +151,7 @@ revolve_main(int argc, char **argv)
 		a[3] = off[0];
 		a[4] = off[1];
 		a[5] = off[2] + z1;
-		tex = smooth && sn[i].ok && smoothed(&sn[i]);
+		tex = smooth && sn[i].ok && gen_rev_smoothed(&sn[i]);
 		if (tex)
 			print_smooth(argv[1], argv[2], i, off, z0, z1, &sn[i]);
 		if (flat_r) {
@@ -239,17 +165,14 @@ revolve_main(int argc, char **argv)
 			    i, a, 8);
 		}
 	}
-	free(sn);
-	free(z);
-	free(r);
-	tool_gen_free(&g);
-	return tool_close_stdout(prog);
+	rc = ERR_OK;
 fail:
+	free(line);
 	free(sn);
 	free(z);
 	free(r);
 	tool_gen_free(&g);
-	return tool_fail(prog, &e);
+	return rc == ERR_OK ? tool_close_stdout(prog) : tool_fail(prog, &e);
 }
 
 /* The expressions are evaluated in a thread with a stack that holds them. */

@@ -10,6 +10,7 @@
 
 #include "base/afile.h"
 #include "base/err.h"
+#include "meter/meter.h"
 #include "models/brdf.h"
 #include "tool_opt.h"
 
@@ -51,6 +52,12 @@ int tool_opt_budget(const tool_opt *o, char **arg, err_rec *e);
 
 /* Build the instance; ERR_INPUT with a message for unknown names. */
 int tool_material_make(const tool_material *tm, brdf_inst *b, err_rec *e);
+
+/* The instruments of a comma-separated list (ids in any case), at most
+ * max; what (the option) names the list in messages.  With custom, the
+ * word "custom" is taken and stands as NULL. */
+int tool_instruments(const char *what, const char *list, int custom,
+	const meter_instrument **out, int max, int *n, err_rec *e);
 
 /* -list of glossmeter and glossfit: the instruments with their
  * geometry, then the models with their parameters. */
@@ -100,22 +107,23 @@ void tool_gen_free(tool_gen *g);
 const char *tool_raypath(void);
 
 /*
- * Run fn(argc, argv) in a thread whose stack holds a .cal evaluation at
- * the default limits (cal_stack_bytes) plus a megabyte for the tool, so
- * that the stack limit of the shell (ulimit -s) does not decide what .cal
- * input works; return fn's exit status (2 when no thread can be made).
- */
-/*
  * Remove the temporaries of b (the run's outputs, owned by main) when
  * SIGINT, SIGTERM or SIGHUP ends the run (tool_out.c).
  */
 void tool_guard_outputs(afile_batch *b);
 
+/*
+ * Run fn(argc, argv) in a thread whose stack holds a .cal evaluation at
+ * the default limits (cal_stack_bytes) plus a megabyte for the tool, so
+ * that the stack limit of the shell (ulimit -s) does not decide what .cal
+ * input works; return fn's exit status (2 when no thread can be made).
+ */
 int tool_run_with_cal_stack(const char *prog, int (*fn)(int, char **),
 	int argc, char **argv);
 
-/* Print a scene header comment: "# name args..." (argv[1] on), words
- * with blanks or shell characters quoted. */
-void tool_print_command(FILE *fp, const char *name, int argc, char **argv);
+/* The command line "name args..." (argv[1] on) as one line, words with
+ * blanks or shell characters quoted, line breaks and quotes made '?'
+ * (malloc'ed; NULL when out of memory). */
+char *tool_command_line(const char *name, int argc, char **argv);
 
 #endif

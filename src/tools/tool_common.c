@@ -2,6 +2,7 @@
 
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "base/parse.h"
@@ -195,6 +196,64 @@ tool_material_make(const tool_material *tm, brdf_inst *b, err_rec *e)
 		brdf_inst_set(b, ip, tm->pvalue[k]);
 	}
 	return brdf_inst_finish(b, e);
+}
+
+int
+tool_instruments(const char *what, const char *list, int custom,
+	const meter_instrument **out, int max, int *n, err_rec *e)
+{
+	const char *s = list;
+
+	*n = 0;
+	while (*s != '\0') {
+		size_t len = strcspn(s, ",");
+		char id[64];
+
+		if (len > 0) {
+			if (*n == max)
+				return err_set(e, ERR_INPUT, "%s: at most %d instruments",
+					what, max);
+			snprintf(id, sizeof id, "%.*s", (int)len, s);
+			if (custom && strcmp(id, "custom") == 0)
+				out[*n] = NULL;
+			else if ((out[*n] = meter_instrument_find(id)) == NULL)
+				return err_set(e, ERR_INPUT, "%s: unknown instrument "
+					"'%.*s' (try -list)", what, (int)len, s);
+			++*n;
+		}
+		s += len + (s[len] == ',');
+	}
+	if (*n == 0)
+		return err_set(e, ERR_INPUT, "%s names no instrument", what);
+	return ERR_OK;
+}
+
+char *
+tool_command_line(const char *name, int argc, char **argv)
+{
+	size_t len = strlen(name) + 1;
+	char *buf, *p;
+	int i;
+
+	for (i = 1; i < argc; i++)
+		len += strlen(argv[i]) + 3;
+	if ((buf = malloc(len)) == NULL)
+		return NULL;
+	p = buf + sprintf(buf, "%s", name);
+	for (i = 1; i < argc; i++) {
+		const char *a = argv[i], *c;
+		int quote = a[0] == '\0' || strpbrk(a, " \t'\"()*$;|&<>?[]") != NULL;
+
+		*p++ = ' ';
+		if (quote)
+			*p++ = '\'';
+		for (c = a; *c; c++)
+			*p++ = *c == '\n' || *c == '\r' || *c == '\'' ? '?' : *c;
+		if (quote)
+			*p++ = '\'';
+	}
+	*p = '\0';
+	return buf;
 }
 
 void

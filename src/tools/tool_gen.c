@@ -156,27 +156,6 @@ tool_gen_free(tool_gen *g)
 	memset(g, 0, sizeof *g);
 }
 
-void
-tool_print_command(FILE *fp, const char *name, int argc, char **argv)
-{
-	int i;
-
-	fprintf(fp, "# %s", name);
-	for (i = 1; i < argc; i++) {
-		const char *a = argv[i], *c;
-		int quote = a[0] == '\0' || strpbrk(a, " \t'\"()*$;|&<>?[]") != NULL;
-
-		fputc(' ', fp);
-		if (quote)
-			fputc('\'', fp);
-		for (c = a; *c; c++)
-			fputc(*c == '\n' || *c == '\r' || *c == '\'' ? '?' : *c, fp);
-		if (quote)
-			fputc('\'', fp);
-	}
-	fputc('\n', fp);
-}
-
 typedef struct run_job {
 	int (*fn)(int, char **);
 	int argc;

@@ -47,11 +47,11 @@ print_defaults(const settings *s)
 	char view[512];
 
 	render_view_format(&s->view, view, sizeof view);
-	printf("-x %d -y %d\n%s\n-samples %d -threads %d\n-ab %d -ad %d -av %g %g %g\n"
-		"-st %g -ls %d -lr %d -lw %g -seed %lu\n-simulate %s\n", s->xres,
-		s->yres, view + 1, s->ro.samples, s->ro.threads, s->ro.ab, s->ro.ad,
-		s->ro.av[0], s->ro.av[1], s->ro.av[2], s->ro.st,
-		s->ro.light_samples, s->ro.lr, s->ro.lw, s->ro.seed,
+	printf("-x %d -y %d\n%s\n-samples %d -threads %d\n-ab %d -ad %d "
+		"-av %g %g %g\n-st %g -ls %d -lr %d -lw %g -seed %lu\n"
+		"-simulate %s\n", s->xres, s->yres, view + 1, s->ro.samples,
+		s->ro.threads, s->ro.ab, s->ro.ad, s->ro.av[0], s->ro.av[1],
+		s->ro.av[2], s->ro.st, s->ro.light_samples, s->ro.lr, s->ro.lw, s->ro.seed,
 		s->ro.simulate_all ? "all" : "needed");
 }
 
@@ -200,38 +200,6 @@ progress(void *ud, int done, int total)
 		fputc('\n', stderr);
 }
 
-/* The command line as one header line, words with blanks quoted. */
-static char *
-command_line(int argc, char **argv)
-{
-	size_t len = 1;
-	char *buf, *p;
-	int i;
-
-	for (i = 0; i < argc; i++)
-		len += strlen(argv[i]) + 3;
-	buf = malloc(len);
-	if (buf == NULL)
-		return NULL;
-	p = buf;
-	for (i = 0; i < argc; i++) {
-		const char *a = argv[i];
-		int q = a[0] == '\0' || strpbrk(a, " \t'\"") != NULL;
-		const char *c;
-
-		if (i > 0)
-			*p++ = ' ';
-		if (q)
-			*p++ = '\'';
-		for (c = a; *c; c++)
-			*p++ = (*c == '\n' || *c == '\r' || *c == '\'') ? '?' : *c;
-		if (q)
-			*p++ = '\'';
-	}
-	*p = '\0';
-	return buf;
-}
-
 static void
 print_stats(const render_ctx *c, const settings *s)
 {
@@ -369,7 +337,7 @@ render_picture(settings *sp, int argc, char **argv)
 		err_print(stderr, prog, render_func_error(c));
 	}
 
-	cmd = command_line(argc, argv);
+	cmd = tool_command_line(prog, argc, argv);
 	if (cmd == NULL) {
 		rc = err_set(&e, ERR_NOMEM, "out of memory");
 		goto done;

@@ -1,7 +1,7 @@
 /*
  * The shipped cal/ functions against the C models.  For every model the
  * fitter writes as plasfunc or metfunc, the material text of
- * fit_write_material is read back; the .cal file it names is loaded by the
+ * radw_brdf_material is read back; the .cal file it names is loaded by the
  * project's own evaluator (src/cal); the ray variables are bound as a
  * renderer binds them (D toward the surface, so the view is -D; N and the
  * perturbed normal NxP..; Rdot, RdotP = -D.N); the material's reals are
@@ -26,6 +26,7 @@
 #include "base/num.h"
 #include "cal/cal.h"
 #include "fit/fit.h"
+#include "radout/radw.h"
 #include "testutil_rad.h"
 
 #define REL 1e-6
@@ -204,7 +205,7 @@ written(const brdf_inst *b, const double u[3], trad_prim *p)
 
 	assert_non_null(fp);
 	err_clear(&e);
-	if (fit_write_material(fp, b, "m", u, &e) != ERR_OK)
+	if (radw_brdf_material(fp, b, "m", u, &e) != ERR_OK)
 		fail_msg("%s", e.msg);
 	assert_int_equal(fclose(fp), 0);
 	assert_int_equal(trad_parse(buf, p, 1), 1);

@@ -188,6 +188,50 @@ test_bad_arguments(void **state)
 	free(s.buf);
 }
 
+/* One identifier rule: what radw_word_make makes, radw_word_ok and the
+ * writers accept; what it changes they refuse, and the scene reader
+ * reads the made word back as the identifier. */
+static void
+test_words(void **state)
+{
+	static const char *const names[] = { "gold metallic", "a\tb", "q\"x",
+		"it's", "bang!", "#1 red", "x#y", "", "plain" };
+	static const char *const made[] = { "gold_metallic", "a_b", "q_x",
+		"it_s", "bang_", "_1_red", "x#y", "_", "plain" };
+	char out[64], bad[8];
+	size_t i;
+	int c;
+	err_rec e;
+
+	(void)state;
+	for (i = 0; i < sizeof names / sizeof names[0]; i++) {
+		sink s;
+
+		radw_word_make(names[i], out, sizeof out);
+		assert_string_equal(out, made[i]);
+		assert_true(radw_word_ok(out));
+		assert_int_equal(radw_word_ok(names[i]), strcmp(out, names[i]) == 0);
+		sink_open(&s);
+		err_clear(&e);
+		assert_int_equal(radw_plastic(s.fp, out, 0, grey, 0.05, 0.1, &e),
+			ERR_OK);
+		assert_non_null(strstr(sink_close(&s), out));
+		free(s.buf);
+	}
+	/* every character, first and later */
+	for (c = 1; c < 128; c++) {
+		int refused = c == ' ' || c == '\t' || c == '\n' || c == '\r' ||
+			c == '\v' || c == '\f' || c == '"' || c == '\'' || c == '!';
+
+		snprintf(bad, sizeof bad, "a%c", c);
+		assert_int_equal(radw_word_ok(bad), !refused);
+		snprintf(bad, sizeof bad, "%ca", c);
+		assert_int_equal(radw_word_ok(bad), !(refused || c == '#'));
+	}
+	radw_word_make("abcdef", out, 4);
+	assert_string_equal(out, "abc");
+}
+
 static void
 test_write_error(void **state)
 {
@@ -211,6 +255,7 @@ main(void)
 		cmocka_unit_test(test_plastic2),
 		cmocka_unit_test(test_func_and_brtd),
 		cmocka_unit_test(test_bad_arguments),
+		cmocka_unit_test(test_words),
 		cmocka_unit_test(test_write_error),
 	};
 

@@ -141,7 +141,7 @@ test_sphere(void **state)
 
 	(void)state;
 	/* the unit sphere about (0, 0, 0), bottom to top, normals out */
-	run_revolve("m ball '-cos(PI*t)' 'sin(PI*t)' 24 -s", &s);
+	run_revolve("m ball '-cos(PI*t)' 'sin(PI*t)' 24 -smooth", &s);
 	smoother_open(&sm);
 	for (i = 0; i < s.nsurf; i++) {
 		const scene_prim *c = &s.surf[i];
@@ -194,7 +194,7 @@ test_creases_kept(void **state)
 
 	(void)state;
 	run_revolve("m can 'if(t - .5, 1, 0)' 'if(t - .1, if(.9 - t, 1, 0), 0)' "
-		"3 -s", &s);
+		"3 -smooth", &s);
 	run_revolve("m can 'if(t - .5, 1, 0)' 'if(t - .1, if(.9 - t, 1, 0), 0)' "
 		"3", &plain);
 	assert_int_equal(s.nmat, 1);    /* m alone: no texture */
@@ -209,7 +209,7 @@ test_creases_kept(void **state)
 	scene_free(&plain);
 	/* a cone meeting a ring 16 degrees off: rings stay flat, so they
 	 * are creases too and the cone keeps its own normal */
-	run_revolve("m v 'if(t - .5, .3, .6*t)' '2 - 2*t' 2 -s", &s);
+	run_revolve("m v 'if(t - .5, .3, .6*t)' '2 - 2*t' 2 -smooth", &s);
 	assert_int_equal(s.nmat, 1);
 	assert_int_equal(s.nsurf, 2);
 	assert_int_equal(s.surf[1].kind, SCENE_RING);

@@ -294,7 +294,7 @@ typedef struct surface {
 /* sphere of radius 1.5 about (.5, -1, 2): normals outward */
 #define SPHERE "'1.5*cos(2*PI*s)*sin(PI*t)' '1.5*sin(2*PI*s)*sin(PI*t)' " \
 	"'-1.5*cos(PI*t)'"
-#define SPHERE_OPTS "-t .5 -1 2"
+#define SPHERE_OPTS "-translate .5 -1 2"
 
 static vec3
 sphere_normal(vec3 p)
@@ -400,7 +400,7 @@ test_sphere(void **state)
 
 	(void)state;
 	smooth_open(&sc);
-	check_surface(&sc, SPHERE, 48, 24, "-s " SPHERE_OPTS, sphere_normal,
+	check_surface(&sc, SPHERE, 48, 24, "-smooth " SPHERE_OPTS, sphere_normal,
 	    &er, 1);
 	print_message("sphere 48 x 24: %d triangles, vertex %.3g, centroid "
 		"%.3g rad, face/smooth >= %.3g, barycentric %.3g\n", er.ntri,
@@ -424,8 +424,8 @@ test_torus_converges(void **state)
 
 	(void)state;
 	smooth_open(&sc);
-	check_surface(&sc, TORUS, 48, 24, "-s", torus_normal, &coarse, 2);
-	check_surface(&sc, TORUS, 96, 48, "-s", torus_normal, &fine, 3);
+	check_surface(&sc, TORUS, 48, 24, "-smooth", torus_normal, &coarse, 2);
+	check_surface(&sc, TORUS, 96, 48, "-smooth", torus_normal, &fine, 3);
 	print_message("torus 48 x 24: vertex %.3g, centroid %.3g rad, "
 		"face/smooth >= %.3g; 96 x 48: vertex %.3g, centroid %.3g, "
 		"face/smooth >= %.3g\n", coarse.vertex, coarse.centroid,
@@ -465,7 +465,7 @@ test_shared_vertex_normals(void **state)
 	int n, k, i, start, groups = 0;
 
 	(void)state;
-	snprintf(args, sizeof args, "m x %s %d %d %s -s", SPHERE, 16, 9,
+	snprintf(args, sizeof args, "m x %s %d %d %s -smooth", SPHERE, 16, 9,
 		SPHERE_OPTS);
 	run_psurf(args, &pl);
 	n = smooth_tris(&pl, "m", "x", &t);
@@ -511,7 +511,7 @@ test_apex_gets_face_sum(void **state)
 	int n, k, i, at_apex = 0;
 
 	(void)state;
-	run_psurf("m c 't*(2*cos(2*PI*s) + 1)' 't*sin(2*PI*s)' 't + .25' 20 5 -s",
+	run_psurf("m c 't*(2*cos(2*PI*s) + 1)' 't*sin(2*PI*s)' 't + .25' 20 5 -smooth",
 		&pl);
 	n = smooth_tris(&pl, "m", "c", &t);
 	for (k = 0; k < n; k++)
@@ -549,7 +549,7 @@ test_fold_gets_face_normal(void **state)
 
 	(void)state;
 	smooth_open(&sc);
-	run_psurf("m f 'cos(.6*s + 4*s*s*s)' 't' 'sin(.6*s + 4*s*s*s)' 2 1 -s",
+	run_psurf("m f 'cos(.6*s + 4*s*s*s)' 't' 'sin(.6*s + 4*s*s*s)' 2 1 -smooth",
 		&pl);
 	n = smooth_tris(&pl, "m", "f", &t);
 	assert_int_equal(n, 4);
