@@ -4,12 +4,9 @@
 # as the frame budget allows runs in vtrace, revolve and psurf with a 1 MB
 # stack (ulimit -s 1024), because they evaluate in threads whose stacks
 # hold the evaluator's bound.
-set -u
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+. "$TOP/tests/tools/lib.sh"
+dir=$tmp
 cd "$dir" || exit 2
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 now() { date +%s; }
 
 # f(n) nests 62 levels per call: f(150) is about 9,400 of the 10,000 frames

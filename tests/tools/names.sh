@@ -3,12 +3,9 @@
 # standard input named as such, an empty scene refused, generator
 # expressions named in their errors, materials and names vtrace could not
 # read back refused by the generators.
-set -u
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+. "$TOP/tests/tools/lib.sh"
+dir=$tmp
 cd "$dir" || exit 2
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 # bad WANT cmd...: exit 1, WANT in the message, nothing on stdout
 bad() {
 	want=$1; shift

@@ -3,12 +3,9 @@
 # FIFO, an existing file keeps its mode, a symbolic link's target is
 # replaced, a directory or a read-only file is refused, every output of a
 # run lands or none does, and SIGTERM leaves no temporary behind.
-set -u
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
+. "$TOP/tests/tools/lib.sh"
+dir=$tmp
 cd "$dir" || exit 2
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 temps() { ls -a . real 2>/dev/null | grep -c '\.tmp$'; }
 
 cat > s.rad <<'END'
