@@ -176,4 +176,72 @@ int fit_write_inner_regions(FILE *fp, const brdf_inst *b,
 	const meter_instrument *ins, const fit_opts *o, const double at_deg[2],
 	err_rec *e);
 
+/* ---- what a fit reports ----------------------------------------------- */
+
+#define FIT_MAX_REPORT 16
+
+/* A fitted (or given) material with the readings reported beside it:
+ * the targets' first, then the other instruments'. */
+typedef struct fit_summary {
+	brdf_inst material;
+	fit_result fit;         /* fit.nfree 0: nothing was solved */
+	const meter_instrument *ins[FIT_MAX_REPORT];
+	double target[FIT_MAX_REPORT];  /* NaN where not a target */
+	meter_reading r[FIT_MAX_REPORT];
+	int n;
+	long evals, readings;   /* the fit's and the report's */
+} fit_summary;
+
+/*
+ * The summary of b as fitted by fr (NULL: nothing was solved, b is as
+ * given) for targets t[0..nt-1]: the targets' readings from fr, then the
+ * readings of extra[0..nextra-1] at the report tolerances -- or, when
+ * extra is NULL and there are no targets, of fit_report_default's.
+ */
+int fit_summary_make(fit_summary *s, const brdf_inst *b,
+	const fit_result *fr, const fit_target *t, int nt,
+	const meter_instrument *const *extra, int nextra, const fit_opts *o,
+	err_rec *e);
+
+/* The summary as a header line and a row of tab-separated values: the
+ * model, each quantity with its uncertainty ("-" when not solved), each
+ * reading with its error, the model evaluations. */
+int fit_summary_tsv(FILE *fp, const fit_summary *s, err_rec *e);
+
+/* The same laid out for reading, with the targets and the tolerance. */
+int fit_summary_text(FILE *fp, const fit_summary *s, const fit_opts *o,
+	err_rec *e);
+
+/* Reading k as a line of text ("20 deg specular gloss 80.0015 (target
+ * 80)"), for the comments of a material file. */
+void fit_summary_line(const fit_summary *s, int k, const fit_opts *o,
+	char *buf, size_t cap);
+
+/* ---- a whole fit, as glossfit runs it ---------------------------------- */
+
+/* What to fit, match, search and report. */
+typedef struct fit_request {
+	const char *fit_list;   /* as fit_plan_make; NULL: the default */
+	fit_target t[FIT_MAX_FREE];     /* targets, without like */
+	int nt;
+	const brdf_inst *like;  /* a reference whose readings are the
+	                           targets, or NULL */
+	const meter_instrument *match[FIT_MAX_FREE];    /* like: whose */
+	int nmatch;
+	const char *range_q[FIT_MAX_FREE];      /* as fit_plan_range */
+	double range[FIT_MAX_FREE][2];
+	int nrange;
+	const meter_instrument *const *report;  /* also read, or NULL */
+	int nreport;
+} fit_request;
+
+/*
+ * The plan of rq for start (fit_plan_make), the targets (like: the
+ * reference's readings, fit_targets_like), the ranges, the solve when
+ * there is anything to solve, and the summary of the result
+ * (fit_summary_make).  o's ranges are set from rq.
+ */
+int fit_run(const brdf_inst *start, const fit_request *rq, fit_opts *o,
+	fit_summary *sum, err_rec *e);
+
 #endif

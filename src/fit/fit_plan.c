@@ -157,3 +157,40 @@ fit_report(const brdf_inst *b, const meter_instrument *const *ins, int n,
 	meter_work_free(&w);
 	return rc;
 }
+
+int
+fit_run(const brdf_inst *start, const fit_request *rq, fit_opts *o,
+	fit_summary *sum, err_rec *e)
+{
+	fit_plan plan;
+	fit_target t[FIT_MAX_FREE];
+	fit_result fr;
+	int nt = rq->nt, k, rc;
+
+	rc = fit_plan_make(start->model, rq->fit_list, rq->nt, rq->like != NULL,
+		rq->match, rq->nmatch, &plan, e);
+	if (rc != ERR_OK)
+		return rc;
+	memcpy(t, rq->t, sizeof t);
+	if (rq->like != NULL) {
+		rc = fit_targets_like(rq->like, plan.match, plan.nmatch, o, t,
+			NULL, e);
+		if (rc != ERR_OK)
+			return rc;
+		nt = plan.nmatch;
+	}
+	for (k = 0; k < rq->nrange; k++) {
+		rc = fit_plan_range(&plan, start->model, rq->range_q[k],
+			rq->range[k][0], rq->range[k][1], o, e);
+		if (rc != ERR_OK)
+			return rc;
+	}
+	if (plan.nfree == 0)
+		return fit_summary_make(sum, start, NULL, t, nt, rq->report,
+			rq->nreport, o, e);
+	rc = fit_solve(start, t, plan.nfree, plan.which, o, &fr, e);
+	if (rc != ERR_OK)
+		return rc;
+	return fit_summary_make(sum, &fr.material, &fr, t, nt, rq->report,
+		rq->nreport, o, e);
+}
