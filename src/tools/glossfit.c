@@ -66,6 +66,23 @@ opt_range(const tool_opt *o, char **arg, err_rec *e)
 	return ERR_OK;
 }
 
+/* -u ux uy uz: a direction, so not 0 */
+static int
+opt_u(const tool_opt *o, char **arg, err_rec *e)
+{
+	double *u = o->dest;
+	int k, rc;
+
+	for (k = 0; k < 3; k++)
+		if ((rc = parse_real(arg[1 + k], arg[0], -1e6, 1e6, &u[k],
+		    e)) != ERR_OK)
+			return rc;
+	if (u[0] == 0.0 && u[1] == 0.0 && u[2] == 0.0)
+		return err_set(e, ERR_INPUT, "-u: the direction 0 0 0 has no "
+		    "length");
+	return ERR_OK;
+}
+
 /* -like model: the material options after it describe the reference */
 static int
 opt_like(const tool_opt *o, char **arg, err_rec *e)
@@ -130,8 +147,8 @@ parse_args(int argc, char **argv, options *op)
 		{ .name = "-n", .kind = TOOL_STRING, .dest = &op->name,
 		  .metavar = "name", .help = "The material's name (default "
 		  "material)." },
-		{ .name = "-u", .kind = TOOL_REAL, .nval = 3, .lo = -1e6, .hi = 1e6,
-		  .dest = op->u, .metavar = "ux uy uz", .help = "The u direction "
+		{ .name = "-u", .kind = TOOL_CALL, .nval = 3, .numbers = 1,
+		  .fn = opt_u, .dest = op->u, .metavar = "ux uy uz", .help = "The u direction "
 		  "of an anisotropic material (default 1 0 0)." },
 		{ .name = "-regions", .kind = TOOL_STRING, .dest = &op->regions,
 		  .metavar = "file", .help = "Write the outer integration regions "
