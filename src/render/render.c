@@ -25,6 +25,8 @@ render_opts_default(render_opts *o)
 	o->threads = 0;
 	o->ab = 0;
 	o->ad = 64;
+	o->aa = 0.2;
+	o->ar = 64;
 	o->st = 0.15;
 	o->light_samples = 4;
 	o->lr = 7;
@@ -467,11 +469,47 @@ analyse(render_ctx *c)
 			"above -st %g)", c->o.st);
 	if (!c->do_ambient)
 		add_plan(c, "ambient rays: off (-ab 0)");
+	else if (!(c->o.aa > 0))
+		add_plan(c, "irradiance cache: off (-aa 0): every ambient value "
+			"is sampled");
 	if (c->o.simulate_all)
 		add_plan(c, "shadow analysis: off (-simulate all): every shadow "
 			"ray is traced");
 	else
 		analyse_shadows(c);
+}
+
+/* The irradiance cache: a cube round the scene's bounds, and the record
+ * radius range from -aa and -ar (render_ambient.c). */
+static int
+setup_cache(render_ctx *c, err_rec *e)
+{
+	vec3 lo = v3(-1, -1, -1), hi = v3(1, 1, 1);
+	double size;
+
+	if (!c->do_ambient || !(c->o.aa > 0))
+		return ERR_OK;
+	if (c->bvh.nnodes > 0) {
+		lo = c->bvh.nodes[0].lo;
+		hi = c->bvh.nodes[0].hi;
+	}
+	size = fmax(hi.x - lo.x, fmax(hi.y - lo.y, hi.z - lo.z));
+	if (!(size > 0 && isfinite(size)))
+		size = 1;
+	c->amb_rmax = size / 2;
+	c->amb_rmin = c->o.ar > 0 ? size / (c->o.aa * c->o.ar) : 0;
+	if (c->o.ar > 0 && RT_AMB_RMAX_FACTOR * c->amb_rmin < c->amb_rmax)
+		c->amb_rmax = RT_AMB_RMAX_FACTOR * c->amb_rmin;
+	if (c->amb_rmin > c->amb_rmax)
+		c->amb_rmin = c->amb_rmax;
+	/* a little larger, so that points on the bounds fall inside */
+	lo = v3_sub(lo, v3(0.01 * size, 0.01 * size, 0.01 * size));
+	c->amb = rt_amb_new(lo, 1.02 * size);
+	if (c->amb == NULL)
+		return err_set(e, ERR_NOMEM, "out of memory for the irradiance "
+			"cache");
+	c->amb_on = 1;
+	return ERR_OK;
 }
 
 static int
@@ -496,6 +534,11 @@ check_opts(const render_opts *o, err_rec *e)
 		return err_set(e, ERR_INPUT, "-lr 0 (no depth limit) needs -lw > 0");
 	if (!(o->st >= 0 && o->st <= 1))
 		return err_set(e, ERR_INPUT, "-st %g not in [0, 1]", o->st);
+	if (!(o->aa >= 0 && o->aa <= 1))
+		return err_set(e, ERR_INPUT, "-aa %g not in [0, 1]", o->aa);
+	if (o->ar < 0 || o->ar > 1 << 20)
+		return err_set(e, ERR_INPUT, "-ar %d not in [0, %d]", o->ar,
+			1 << 20);
 	if (!(isfinite(o->av[0]) && isfinite(o->av[1]) && isfinite(o->av[2])))
 		return err_set(e, ERR_INPUT, "-av must be finite");
 	return ERR_OK;
@@ -529,6 +572,10 @@ render_new(render_ctx **out, const scene *s, const render_opts *o,
 		return rc;
 	}
 	analyse(c);
+	if ((rc = setup_cache(c, e)) != ERR_OK) {
+		render_free(c);
+		return rc;
+	}
 	*out = c;
 	return ERR_OK;
 }
@@ -541,6 +588,7 @@ render_free(render_ctx *c)
 	if (c == NULL)
 		return;
 	rt_func_free(c);
+	rt_amb_free(c->amb);
 	rt_bvh_free(&c->bvh);
 	free(c->prims);
 	free(c->pv);
@@ -593,6 +641,8 @@ stats_add(render_stats *a, const render_stats *b)
 	a->specular += b->specular;
 	a->glossy += b->glossy;
 	a->ambient += b->ambient;
+	a->amb_records += b->amb_records;
+	a->amb_reused += b->amb_reused;
 	a->func_errors += b->func_errors;
 	a->func_error_pixels += b->func_error_pixels;
 }
@@ -615,6 +665,13 @@ keep_func_error(render_ctx *c, const rt_thread *t)
 
 /* ---- the pixel loop ------------------------------------------------------ */
 
+/*
+ * Work comes in tiles: without the irradiance cache, rows, all of them
+ * one wave; with it, RT_AMB_TILE pixels square, a row of tiles a wave.
+ * The tiles of a wave read the records of earlier waves and keep their
+ * own apart; the last to finish merges them in tile order and opens the
+ * next wave, so the records do not depend on which thread took what.
+ */
 typedef struct job {
 	render_ctx *c;
 	const render_view *v;
@@ -623,7 +680,12 @@ typedef struct job {
 	render_progress_fn progress;
 	void *ud;
 	pthread_mutex_t lock;
-	int next_row, rows_done;
+	pthread_cond_t wave_done;
+	int tw, th, ntx, ntiles;        /* tile size, tiles across, in all */
+	int per_wave;
+	int next_tile, wave_start, wave_end, tiles_done;
+	long pixels_done;
+	rt_amb_cache **local;           /* the wave's tiles' records */
 	int failed;
 } job;
 
@@ -665,6 +727,57 @@ render_pixel(rt_thread *t, const job *j, int x, int y)
 	px[2] = (float)(sum[2] / ns);
 }
 
+/* The pixels of a tile: [x0, x1) x [y0, y1). */
+static void
+tile_rect(const job *j, int tile, int *x0, int *y0, int *x1, int *y1)
+{
+	*x0 = tile % j->ntx * j->tw;
+	*y0 = tile / j->ntx * j->th;
+	*x1 = *x0 + j->tw < j->xres ? *x0 + j->tw : j->xres;
+	*y1 = *y0 + j->th < j->yres ? *y0 + j->th : j->yres;
+}
+
+/* Render one tile; 0 when a function error stops the picture. */
+static int
+render_tile(rt_thread *t, job *j, int tile)
+{
+	int x0, y0, x1, y1, x, y, stop = !j->c->o.keep_going;
+
+	tile_rect(j, tile, &x0, &y0, &x1, &y1);
+	t->amb_write = NULL;
+	if (j->local != NULL) {
+		/* out of memory: the tile's records are used once */
+		j->local[tile - j->wave_start] = rt_amb_new_like(j->c->amb);
+		t->amb_write = j->local[tile - j->wave_start];
+	}
+	for (y = y0; y < y1; y++)
+		for (x = x0; x < x1; x++) {
+			if (stop && t->func_failed)
+				return 0;
+			render_pixel(t, j, x, y);
+		}
+	return !(stop && t->func_failed);
+}
+
+/* The wave's tiles are done (lock held): keep their records, in order. */
+static void
+end_wave(job *j)
+{
+	int i;
+
+	if (j->local != NULL)
+		for (i = 0; i < j->wave_end - j->wave_start; i++) {
+			if (j->local[i] != NULL)
+				(void)rt_amb_merge(j->c->amb, j->local[i], j->c->o.aa);
+			rt_amb_free(j->local[i]);
+			j->local[i] = NULL;
+		}
+	j->wave_start = j->wave_end;
+	j->wave_end = j->wave_end + j->per_wave < j->ntiles ?
+		j->wave_end + j->per_wave : j->ntiles;
+	pthread_cond_broadcast(&j->wave_done);
+}
+
 static void *
 worker(void *arg)
 {
@@ -674,29 +787,33 @@ worker(void *arg)
 	memset(&t, 0, sizeof t);
 	t.c = j->c;
 	t.func_state = rt_func_thread_new(j->c);
-	for (;;) {
-		int y, x, stop = !j->c->o.keep_going;
+	t.amb_read = j->c->amb;
+	pthread_mutex_lock(&j->lock);
+	while (!j->failed && j->next_tile < j->ntiles) {
+		int tile, ok, x0, y0, x1, y1;
 
-		pthread_mutex_lock(&j->lock);
-		y = j->failed ? j->yres : j->next_row++;
+		if (j->next_tile >= j->wave_end) {
+			pthread_cond_wait(&j->wave_done, &j->lock);
+			continue;
+		}
+		tile = j->next_tile++;
 		pthread_mutex_unlock(&j->lock);
-		if (y >= j->yres)
-			break;
-		for (x = 0; x < j->xres && !(stop && t.func_failed); x++)
-			render_pixel(&t, j, x, y);
-		if (stop && t.func_failed) {
-			/* a function error ends the picture: no more rows */
-			pthread_mutex_lock(&j->lock);
+		ok = render_tile(&t, j, tile);
+		pthread_mutex_lock(&j->lock);
+		if (!ok) {
+			/* a function error ends the picture: no more tiles */
 			j->failed = 1;
-			pthread_mutex_unlock(&j->lock);
+			pthread_cond_broadcast(&j->wave_done);
 			break;
 		}
-		pthread_mutex_lock(&j->lock);
-		j->rows_done++;
+		tile_rect(j, tile, &x0, &y0, &x1, &y1);
+		j->pixels_done += (long)(x1 - x0) * (y1 - y0);
 		if (j->progress)
-			j->progress(j->ud, j->rows_done, j->yres);
-		pthread_mutex_unlock(&j->lock);
+			j->progress(j->ud, (int)(j->pixels_done / j->xres), j->yres);
+		if (++j->tiles_done == j->wave_end)
+			end_wave(j);
 	}
+	pthread_mutex_unlock(&j->lock);
 	rt_func_thread_free(t.func_state);
 	pthread_mutex_lock(&j->lock);
 	stats_add(&j->c->st, &t.st);
@@ -750,8 +867,6 @@ render_image(render_ctx *c, const render_view *v, int xres, int yres,
 	}
 	if (nthreads > RT_MAX_THREADS)
 		nthreads = RT_MAX_THREADS;
-	if (nthreads > yres)
-		nthreads = yres;
 	memset(&j, 0, sizeof j);
 	j.c = c;
 	j.v = v;
@@ -760,14 +875,40 @@ render_image(render_ctx *c, const render_view *v, int xres, int yres,
 	j.rgb = rgb;
 	j.progress = progress;
 	j.ud = ud;
-	if (pthread_mutex_init(&j.lock, NULL) != 0)
+	if (c->amb_on) {
+		j.tw = j.th = RT_AMB_TILE;
+		j.ntx = (xres + j.tw - 1) / j.tw;
+		j.ntiles = j.ntx * ((yres + j.th - 1) / j.th);
+		j.per_wave = j.ntx;
+		j.local = calloc((size_t)j.ntx, sizeof *j.local);
+		if (j.local == NULL)
+			return err_set(e, ERR_NOMEM, "out of memory");
+	} else {
+		j.tw = xres;
+		j.th = 1;
+		j.ntx = 1;
+		j.ntiles = j.per_wave = yres;
+	}
+	j.wave_end = j.per_wave;
+	if (nthreads > j.per_wave)
+		nthreads = j.per_wave;
+	if (pthread_mutex_init(&j.lock, NULL) != 0) {
+		free(j.local);
 		return err_set(e, ERR_SYSTEM, "cannot create a mutex");
+	}
+	if (pthread_cond_init(&j.wave_done, NULL) != 0) {
+		pthread_mutex_destroy(&j.lock);
+		free(j.local);
+		return err_set(e, ERR_SYSTEM, "cannot create a condition");
+	}
 	/* Every worker gets a stack that holds a .cal evaluation at its limits
 	 * on top of the ray recursion, whatever the caller's stack (ulimit -s
 	 * sets the main thread's and the default for new ones); the caller
 	 * only waits.  Fewer threads than asked for only take longer. */
 	if (pthread_attr_init(&attr) != 0) {
+		pthread_cond_destroy(&j.wave_done);
 		pthread_mutex_destroy(&j.lock);
+		free(j.local);
 		return err_set(e, ERR_SYSTEM, "cannot set up threads");
 	}
 	if (pthread_attr_setstacksize(&attr, rt_stack_bytes(c)) == 0)
@@ -779,7 +920,12 @@ render_image(render_ctx *c, const render_view *v, int xres, int yres,
 	pthread_attr_destroy(&attr);
 	for (i = 0; i < started; i++)
 		pthread_join(tid[i], NULL);
+	pthread_cond_destroy(&j.wave_done);
 	pthread_mutex_destroy(&j.lock);
+	if (j.local != NULL)
+		for (i = 0; i < j.per_wave; i++)
+			rt_amb_free(j.local[i]);
+	free(j.local);
 	if (started == 0)
 		return err_set(e, ERR_SYSTEM, "cannot start a rendering thread");
 	if (j.failed) {
@@ -802,6 +948,7 @@ render_ray(render_ctx *c, vec3 org, vec3 dir, unsigned long seed,
 	memset(&t, 0, sizeof t);
 	t.c = c;
 	t.func_state = rt_func_thread_new(c);
+	t.amb_write = c->amb;   /* one ray at a time: records kept at once */
 	rt_rng_seed(&t.rng, (uint64_t)c->o.seed, (uint64_t)seed);
 	t.st.primary++;
 	rt_trace(&t, org, dir, 0, 1.0, 0, 0, -1, rgb);

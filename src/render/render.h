@@ -2,7 +2,8 @@
  * render.h -- a small ray tracer for Radiance scenes.
  *
  * It aims at agreement with rpict -ab 0 (and with -ab N, the same
- * integral without the irradiance cache):
+ * integral: sampled at every point with aa = 0, else interpolated from
+ * an irradiance cache, render_ambient.c):
  *
  *   light, glow       emit; seen by primary and mirror rays, black to glossy
  *                     and ambient rays when they are light sources (Radiance
@@ -52,7 +53,9 @@
  * cost of a renderer that does everything everywhere.
  *
  * Pictures are bit-identical whatever the thread count: every pixel has its
- * own random sequence, seeded from the pixel index and the seed option.
+ * own random sequence, seeded from the pixel index and the seed option,
+ * and the irradiance cache is filled in waves of tiles whose records are
+ * merged in tile order (render.c).
  *
  * Ownership: render_new keeps a pointer to the scene, which must outlive the
  * context.  Calls return ERR_OK or a negative err_status with a message
@@ -117,6 +120,9 @@ typedef struct render_opts {
 	int ad;                 /* -ad: ambient rays at the first bounce
 	                           (deeper bounces use one) */
 	double av[3];           /* -av: ambient value where bounces stop */
+	double aa;              /* -aa: irradiance cache accuracy (0: no
+	                           cache, every ambient value sampled) */
+	int ar;                 /* -ar: cache resolution (0: no limit) */
 	double st;              /* -st: specular sampling threshold */
 	int light_samples;      /* -ls: samples per area source and hit */
 	int lr;                 /* -lr: maximum ray depth (0: no limit) */
@@ -130,8 +136,8 @@ typedef struct render_opts {
 	                           stopping the picture */
 } render_opts;
 
-/* -s 1 -n 1 -ab 0 -ad 64 -av 0 0 0 -st .15 -ls 4 -lr 7 -lw 1e-4 -seed 0,
- * raypath "." */
+/* -s 1 -n 1 -ab 0 -ad 64 -aa .2 -ar 64 -av 0 0 0 -st .15 -ls 4 -lr 7
+ * -lw 1e-4 -seed 0, raypath "." */
 void render_opts_default(render_opts *o);
 
 typedef struct render_stats {
@@ -141,6 +147,8 @@ typedef struct render_stats {
 	unsigned long long specular;    /* mirror and straight-through rays */
 	unsigned long long glossy;      /* sampled glossy rays */
 	unsigned long long ambient;     /* diffuse interreflection rays */
+	unsigned long long amb_records; /* irradiance cache records made */
+	unsigned long long amb_reused;  /* ambient values interpolated */
 	unsigned long long func_errors; /* function samples skipped */
 	unsigned long long func_error_pixels; /* pixels with a function error
 	                                   other than a compute error */

@@ -157,6 +157,39 @@ enum { RT_CR_AMBIENT = 1, RT_CR_GLOSSY = 2 };
 
 #define RT_PLAN_MAX 32
 
+/* ---- the irradiance cache (render_ambient.c) ---------------------------- */
+
+typedef struct rt_amb_rec {
+	vec3 p, n;              /* where, and the surface's normal there */
+	double val[3];          /* cosine-weighted mean radiance (E / pi) */
+	double rad;             /* harmonic mean distance of its rays, clamped */
+	vec3 grot[3];           /* per channel: change for a turn of n */
+	vec3 gpos[3];           /* per channel: change for a move of p */
+	int level;              /* ambient bounce it was made at */
+} rt_amb_rec;
+
+typedef struct rt_amb_cache rt_amb_cache;
+
+#define RT_AMB_RMAX_FACTOR 64.0 /* largest record radius / smallest */
+#define RT_AMB_TILE 16          /* pixels a side of a tile of a wave */
+
+/* A cache for points in the cube [lo, lo + size]^3 (others are kept too,
+ * at its root); NULL when out of memory. */
+rt_amb_cache *rt_amb_new(vec3 lo, double size);
+/* An empty cache for the same cube. */
+rt_amb_cache *rt_amb_new_like(const rt_amb_cache *a);
+void rt_amb_free(rt_amb_cache *a);
+int rt_amb_count(const rt_amb_cache *a);
+const rt_amb_rec *rt_amb_get(const rt_amb_cache *a, int i);
+/* Keep rec, reaching acc * rec->rad; -1 when out of memory. */
+int rt_amb_insert(rt_amb_cache *a, const rt_amb_rec *rec, double acc);
+int rt_amb_merge(rt_amb_cache *dst, const rt_amb_cache *src, double acc);
+/* Add the weighted, extrapolated values of the records that apply at x
+ * with normal n (made at bounce level or nearer the eye) to sum, their
+ * weights to *wsum. */
+void rt_amb_lookup(const rt_amb_cache *a, vec3 x, vec3 n, int level,
+	double acc, double sum[3], double *wsum);
+
 struct render_ctx {
 	const scene *s;
 	render_opts o;
@@ -182,6 +215,9 @@ struct render_ctx {
 	render_stats st;
 	err_rec func_err;       /* the first fatal function error */
 	int func_failed;        /* func_err is set */
+	int amb_on;             /* ambient values come from the cache */
+	double amb_rmin, amb_rmax;      /* record radius range */
+	rt_amb_cache *amb;      /* records of earlier waves and calls */
 };
 
 /* Per-thread tracing state. */
@@ -193,10 +229,27 @@ typedef struct rt_thread {
 	int func_failed;        /* a function error other than a compute error */
 	int pixel_failed;       /* ... in the pixel being rendered */
 	err_rec func_err;       /* the first of them */
+	const rt_amb_cache *amb_read;   /* records to use, or NULL */
+	rt_amb_cache *amb_write;        /* where new records go, or NULL */
 } rt_thread;
 
 void rt_trace(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,
 	int crtype, int abdepth, int skip, double out[3]);
+/* rt_trace that also gives the distance to the first hit (HUGE_VAL when
+ * the ray escapes). */
+void rt_trace_dist(rt_thread *t, vec3 org, vec3 dir, int depth,
+	double weight, int crtype, int abdepth, int skip, double out[3],
+	double *dist);
+
+/* Sample the hemisphere about n at p with ndiv rays (bounce level, ray
+ * depth, weight and kind of the ray asking) into rec, radius unclamped;
+ * -1 when out of memory. */
+int rt_amb_record(rt_thread *t, vec3 p, vec3 n, int level, int ndiv,
+	int depth, double weight, int crtype, int skip, rt_amb_rec *rec);
+/* The cosine-weighted mean radiance at p about n: interpolated from the
+ * records that apply, or from a new record, kept in t->amb_write. */
+void rt_amb_value(rt_thread *t, vec3 p, vec3 n, int depth, double weight,
+	int crtype, int level, int skip, double val[3]);
 
 /* Function materials (render_func.c). */
 int rt_func_prepare(render_ctx *c, err_rec *e);

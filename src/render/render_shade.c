@@ -309,6 +309,14 @@ ambient(rt_thread *t, const shade_pt *sp, vec3 n, const double coef[3],
 		add_scaled(out, coef, c->o.av, 1);
 		return;
 	}
+	if (c->amb_on) {
+		double val[3];
+
+		rt_amb_value(t, sp->p, n, depth, w, crtype, abdepth,
+			spawn_skip(sp), val);
+		add_scaled(out, coef, val, 1);
+		return;
+	}
 	nrays = abdepth == 0 ? c->o.ad : 1;
 	rt_frame(n, &u, &v);
 	for (i = 0; i < nrays; i++) {
@@ -744,6 +752,16 @@ void
 rt_trace(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,
 	int crtype, int abdepth, int skip, double out[3])
 {
+	double dist;
+
+	rt_trace_dist(t, org, dir, depth, weight, crtype, abdepth, skip, out,
+		&dist);
+}
+
+void
+rt_trace_dist(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,
+	int crtype, int abdepth, int skip, double out[3], double *dist)
+{
 	const render_ctx *c = t->c;
 	const rt_prim *p;
 	const rt_mat *m;
@@ -751,11 +769,13 @@ rt_trace(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,
 	rt_hit h;
 
 	out[0] = out[1] = out[2] = 0;
+	*dist = HUGE_VAL;
 	if (!rt_bvh_closest(&c->bvh, c->prims, c->pv, org, dir, c->eps,
 		HUGE_VAL, skip, &h)) {
 		escape(t, dir, crtype, out);
 		return;
 	}
+	*dist = h.t;
 	p = &c->prims[h.prim];
 	m = &c->mats[p->mat];
 	sp.p = v3_add(org, v3_scale(dir, h.t));

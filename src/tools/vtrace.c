@@ -48,9 +48,10 @@ print_defaults(const settings *s)
 
 	render_view_format(&s->view, view, sizeof view);
 	printf("-x %d -y %d\n%s\n-samples %d -threads %d\n-ab %d -ad %d "
-		"-av %g %g %g\n-st %g -ls %d -lr %d -lw %g -seed %lu\n"
+		"-aa %g -ar %d -av %g %g %g\n-st %g -ls %d -lr %d -lw %g -seed %lu\n"
 		"-simulate %s\n", s->xres, s->yres, view + 1, s->ro.samples,
-		s->ro.threads, s->ro.ab, s->ro.ad, s->ro.av[0], s->ro.av[1],
+		s->ro.threads, s->ro.ab, s->ro.ad, s->ro.aa, s->ro.ar,
+		s->ro.av[0], s->ro.av[1],
 		s->ro.av[2], s->ro.st, s->ro.light_samples, s->ro.lr, s->ro.lw, s->ro.seed,
 		s->ro.simulate_all ? "all" : "needed");
 }
@@ -131,6 +132,13 @@ parse_args(settings *s, int argc, char **argv)
 		{ .name = "-ad", .kind = TOOL_INT, .lo = 1, .hi = 1 << 20,
 		  .dest = &s->ro.ad, .metavar = "n", .help = "Ambient rays at the "
 		  "first bounce." },
+		{ .name = "-aa", .kind = TOOL_REAL, .nval = 1, .lo = 0, .hi = 1,
+		  .dest = &s->ro.aa, .metavar = "a", .help = "Irradiance cache "
+		  "accuracy (.2; 0: no cache, every ambient value sampled)." },
+		{ .name = "-ar", .kind = TOOL_INT, .lo = 0, .hi = 1 << 20,
+		  .dest = &s->ro.ar, .metavar = "n", .help = "Irradiance cache "
+		  "resolution: records need be no nearer than the scene size "
+		  "over n (64; 0: no limit)." },
 		{ .name = "-av", .kind = TOOL_REAL, .nval = 3, .lo = 0, .hi = 1e30,
 		  .dest = s->ro.av, .metavar = "r g b", .help = "The ambient "
 		  "value where bounces stop." },
@@ -211,6 +219,9 @@ print_stats(const render_ctx *c, const settings *s)
 		"needed), specular %llu, glossy %llu, ambient %llu\n", prog,
 		st.primary, st.shadow, st.shadow_skipped, st.specular, st.glossy,
 		st.ambient);
+	if (st.amb_records)
+		fprintf(stderr, "%s: irradiance cache: %llu records, %llu values "
+			"interpolated\n", prog, st.amb_records, st.amb_reused);
 	if (st.func_errors)
 		fprintf(stderr, "%s: function compute errors: %llu samples "
 			"skipped\n", prog, st.func_errors);

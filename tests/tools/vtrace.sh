@@ -180,7 +180,7 @@ vtrace -vtl -o u.hdr s.rad 2> err; [ $? -eq 1 ] || fail "-vtl accepted"
 vtrace -o u.hdr missing.rad 2> err; [ $? -eq 2 ] || fail "missing file status"
 grep -q "cannot open 'missing.rad'" err || fail "missing file message"
 help_lists vtrace -o -format -exposure -x -y -vp -vd -vu -vh -vv -vf -samples \
-	-threads -ab -ad -av -st -ls -lr -lw -seed -simulate -allow-commands -stats \
+	-threads -ab -ad -aa -ar -av -st -ls -lr -lw -seed -simulate -allow-commands -stats \
 	-defaults -rays
 
 [ $fails -eq 0 ] && echo "vtrace: all checks passed"
