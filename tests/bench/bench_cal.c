@@ -2,8 +2,9 @@
  * bench_cal -- time one BRDF function of a .cal file per light sample.
  *
  * usage: bench_cal [file.cal [function]]
- * Default: Radiance's aspecular.cal (aspec) when a copy is found, otherwise
- * tests/data/cal/lobe.cal (gauss), which uses the same constructs.  Prints
+ * Default: tests/data/cal/lobe.cal (gauss), a Gaussian in the angle from
+ * the mirror direction in the constructs of Radiance's aspecular.cal, so
+ * that a fresh clone times what the committed table timed.  Prints
  * ns per call with the ray fixed (several light samples per ray, as a
  * renderer does), ns per ray (19 externals set, then one call), and the same
  * formula written in C for scale.  Each figure is the best of TRIALS runs:
@@ -27,17 +28,6 @@ now(void)
 	return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
-static int
-readable(const char *path)
-{
-	FILE *fp = fopen(path, "r");
-
-	if (fp == NULL)
-		return 0;
-	fclose(fp);
-	return 1;
-}
-
 static double
 c_aspec(const double *d, const double *n, const double *l, double sigma)
 {
@@ -55,12 +45,8 @@ c_aspec(const double *d, const double *n, const double *l, double sigma)
 int
 main(int argc, char **argv)
 {
-	static const char *candidates[] = {
-		"../shared/reference/radiance-examples/aspecular.cal",
-		"../../shared/reference/radiance-examples/aspecular.cal",
-	};
 	static const double args[] = { 0.6, 0.15, 0.1, 0.08, 0.12 };
-	const char *file = NULL, *fname = "aspec";
+	const char *file = "tests/data/cal/lobe.cal", *fname = "gauss";
 	double light[NL][4], d[3] = { 0.3, -0.2, -0.93 }, n[3] = { 0, 0, 1 };
 	double t0, t1, best, sum = 0, ray_vals[19];
 	int ext[19], fn, i, k, trial, reps = 5000;
@@ -74,16 +60,7 @@ main(int argc, char **argv)
 
 	if (argc > 1) {
 		file = argv[1];
-		if (argc > 2)
-			fname = argv[2];
-	} else {
-		for (i = 0; i < 2 && file == NULL; i++)
-			if (readable(candidates[i]))
-				file = candidates[i];
-		if (file == NULL) {
-			file = "tests/data/cal/lobe.cal";
-			fname = "gauss";
-		}
+		fname = argc > 2 ? argv[2] : "aspec";
 	}
 	v3_normalize((vec3 *)(void *)d);
 	p = cal_prog_new(NULL, &e);
