@@ -2,7 +2,9 @@
  * bench_cub.c -- cost of the adaptive cubature: driver time per evaluation
  * beyond the integrand, evaluations against tolerance on a peaked Gaussian
  * (plain and with a 3x3 partition whose middle cell, half-width 6/c, holds
- * the peak), and a nested integral that folds the inner error estimates.
+ * the peak), a nested integral that folds the inner error estimates, and
+ * Genz's six families (genz.h) beside Cubpack++'s counts on the same
+ * draws, measured once as doc/cubature.md describes.
  *
  *   make build/bench/bench_cub && build/bench/bench_cub
  */
@@ -12,6 +14,7 @@
 #include <time.h>
 
 #include "cubature/cub.h"
+#include "genz.h"
 
 #define PI 3.14159265358979323846
 
@@ -233,6 +236,89 @@ bench_nested(void)
 	cub_work_free(&inner_w);
 }
 
+/* ---- Genz's families beside Cubpack++ ----------------------------------- */
+
+/*
+ * Cubpack++ on the same draws and tolerances (doc/cubature.md: Cubpack++
+ * as published, Integrate() on the unit square with absolute tolerance 0,
+ * this relative tolerance and at most 1e7 evaluations, the integrand's
+ * calls counted): evaluations summed over the ten draws, false
+ * "converged" (success reported, true error above the tolerance) and
+ * budget failures.
+ */
+static const long peer_cubpack[GENZ_N_FAMILY][GENZ_NTOL][3] = {
+	{ { 71336, 0, 0 }, { 98568, 0, 0 }, { 149480, 0, 0 }, { 198172, 0, 0 }, { 241832, 0, 0 }, { 361934, 0, 0 }, { 538868, 0, 0 }, },   /* oscillatory */
+	{ { 40330, 0, 0 }, { 57128, 0, 0 }, { 80142, 0, 0 }, { 110038, 0, 0 }, { 144078, 0, 0 }, { 189884, 0, 0 }, { 263958, 0, 0 }, },   /* product peak */
+	{ { 9102, 0, 0 }, { 10730, 0, 0 }, { 18204, 0, 0 }, { 24346, 0, 0 }, { 29896, 0, 0 }, { 44252, 0, 0 }, { 59274, 0, 0 }, },   /* corner peak */
+	{ { 16724, 0, 0 }, { 25826, 0, 0 }, { 37666, 0, 0 }, { 55352, 0, 0 }, { 81548, 0, 0 }, { 118030, 0, 0 }, { 166500, 0, 0 }, },   /* gaussian */
+	{ { 52170, 0, 0 }, { 90650, 0, 0 }, { 151330, 0, 0 }, { 257594, 0, 0 }, { 526436, 1, 0 }, { 1327930, 1, 0 }, { 9141368, 1, 0 }, },   /* c0 */
+	{ { 69560, 1, 0 }, { 98716, 1, 0 }, { 132460, 2, 0 }, { 169756, 2, 0 }, { 210752, 2, 0 }, { 259074, 2, 0 }, { 310504, 2, 0 }, },   /* discontinuous */
+};
+
+/* Returns the number of false "converged" of gonio's rule. */
+static int
+bench_genz(cub_work *w)
+{
+	uint64_t seed = GENZ_SEED;
+	long tot[2][GENZ_N_FAMILY] = { { 0 } };
+	int fam, t, d, all_false = 0, peer_false = 0;
+
+	printf("\nGenz's six families on [0,1]^2, %d draws each, relative tolerance "
+	    "10^-3 ... 10^-9, budget 1e7\n(evaluations summed over the draws / false "
+	    "'converged' / budget spent; Cubpack++ measured once, doc/cubature.md):\n\n",
+	    GENZ_DRAWS);
+	printf("| family | tolerance | gonio | false | budget | Cubpack++ | false | "
+	    "budget | gonio / Cubpack++ |\n|---|---|---|---|---|---|---|---|---|\n");
+	for (fam = 0; fam < GENZ_N_FAMILY; fam++) {
+		long ev[GENZ_NTOL] = { 0 };
+		int fc[GENZ_NTOL] = { 0 }, bud[GENZ_NTOL] = { 0 };
+
+		for (d = 0; d < GENZ_DRAWS; d++) {
+			genz_case g;
+			double exact;
+
+			genz_draw(&seed, (enum genz_family)fam, &g);
+			exact = genz_exact(&g);
+			for (t = 0; t < GENZ_NTOL; t++) {
+				double tol = pow(10.0, -3 - t);
+				cub_rect r = { { 0, 0 }, { 1, 1 } };
+				cub_opts o = { 1, 0, tol, 10000000, NULL, 0 };
+				cub_result res;
+				err_rec e;
+
+				if (cub_integrate(genz_f, &g, &r, &o, w, &res, &e) != ERR_OK) {
+					err_print(stderr, "bench_cub", &e);
+					exit(1);
+				}
+				ev[t] += res.evals;
+				if (res.status != CUB_CONVERGED)
+					bud[t]++;
+				else if (fabs(res.val[0] - exact) > tol * fabs(exact))
+					fc[t]++;
+			}
+		}
+		for (t = 0; t < GENZ_NTOL; t++) {
+			const long *p = peer_cubpack[fam][t];
+
+			printf("| %s | 1e-%d | %ld | %d | %d | %ld | %ld | %ld | %.2f |\n",
+			    genz_name[fam], 3 + t, ev[t], fc[t], bud[t], p[0], p[1],
+			    p[2], (double)ev[t] / (double)p[0]);
+			tot[0][fam] += ev[t];
+			tot[1][fam] += p[0];
+			all_false += fc[t];
+			peer_false += (int)p[1];
+		}
+	}
+	printf("\n| family | gonio, all tolerances | Cubpack++ | gonio / Cubpack++ |\n"
+	    "|---|---|---|---|\n");
+	for (fam = 0; fam < GENZ_N_FAMILY; fam++)
+		printf("| %s | %ld | %ld | %.2f |\n", genz_name[fam], tot[0][fam],
+		    tot[1][fam], (double)tot[0][fam] / (double)tot[1][fam]);
+	printf("\nfalse 'converged' in %d runs: gonio %d, Cubpack++ %d\n",
+	    GENZ_N_FAMILY * GENZ_DRAWS * GENZ_NTOL, all_false, peer_false);
+	return all_false;
+}
+
 int
 main(void)
 {
@@ -241,6 +327,7 @@ main(void)
 	cub_work_init(&w);
 	bench_overhead(&w);
 	bench_gauss(&w);
+	bench_genz(&w);
 	cub_work_free(&w);
 	bench_nested();
 	if (fflush(stdout) != 0 || ferror(stdout) || fclose(stdout) != 0) {
