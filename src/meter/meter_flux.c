@@ -34,8 +34,17 @@
 
 /* Inner tolerances are this fraction of the outer ones; the inner error
  * estimates are folded into the outer ones, so the outer rule keeps the
- * rest (measured: 0.5 costs 30 % less than 0.1 at the same true error). */
+ * rest (measured: 0.5 costs 30 % less than 0.1 at the same true error).
+ * When the whole lobe lies inside the inner aperture for every outer point
+ * (it is narrow there and no mirror-edge step reaches the outer aperture)
+ * the outer integrand is nearly constant and its rule error negligible:
+ * the inner integrals then take METER_INNER_FRACTION_FLAT (measured over
+ * 40 widths from 1e-5 to 0.3 at 1e-6 on every instrument: no reading
+ * dearer, 8 % less in all, 20 % less for the dearest D523 60 and 85 deg
+ * readings; 0.9 everywhere made readings with steps up to 2.8 times
+ * dearer). */
 #define METER_INNER_FRACTION 0.5
+#define METER_INNER_FRACTION_FLAT 0.9
 /* Inner axes are mapped when the lobe is narrower than this fraction of
  * the aperture half-width, and segments within METER_MAP_REACH widths of
  * its centre (lobes) or METER_STEP_REACH widths (steps of the outer
@@ -566,6 +575,7 @@ meter_flux_prepare(flux_ctx *c, const meter_geom *g, double offset,
 	meter_work *w, err_rec *e)
 {
 	double wt[3], rgb_s[3], ks_lum, sw, kd, ps = 0.0, pr, eps, epr;
+	double frac = METER_INNER_FRACTION;
 	long ev_s = 0, ev_r = 0;
 	int rc, k;
 
@@ -619,11 +629,6 @@ meter_flux_prepare(flux_ctx *c, const meter_geom *g, double offset,
 	c->budget = o->max_evals - ev_s - ev_r;
 	c->inner_cap = c->budget;
 	c->inner_opts.fdim = 1;
-	c->inner_opts.rel_tol = METER_INNER_FRACTION * rel;
-	/* the outer integral weighs inner values by about the source's
-	 * projected solid angle */
-	sw = kd > 0.0 ? ps : 4.0 * c->src.hx * c->src.hy * fmax(c->src.c.z, 1e-3);
-	c->inner_abs = METER_INNER_FRACTION * *abs_flux / sw;
 
 	/* Source maps: the horizon, and the lines where the mirror point of
 	 * the source point crosses a receptor edge -- there the outer
@@ -665,6 +670,10 @@ meter_flux_prepare(flux_ctx *c, const meter_geom *g, double offset,
 			cx[ncx++] = 0.5 * (fx[0].c + fx[1].c);
 		if (nfy == 2)
 			cy[ncy++] = 0.5 * (fy[0].c + fy[1].c);
+		if (nfx + nfy == 0 &&
+		    c->width[0] < METER_MAP_MAX_FRACTION * c->rec.hx &&
+		    c->width[1] < METER_MAP_MAX_FRACTION * c->rec.hy)
+			frac = METER_INNER_FRACTION_FLAT;
 		axis_map_build(&c->src_map[0], -h[0], h[0], cx, ncx, fx, nfx);
 		if (c->symmetric)
 			axis_map_build_odd(&c->src_map[1], h[1], cy, ncy, fy, nfy);
@@ -672,6 +681,11 @@ meter_flux_prepare(flux_ctx *c, const meter_geom *g, double offset,
 			axis_map_build(&c->src_map[1], -h[1], h[1], cy, ncy, fy,
 			    nfy);
 	}
+	c->inner_opts.rel_tol = frac * rel;
+	/* the outer integral weighs inner values by about the source's
+	 * projected solid angle */
+	sw = kd > 0.0 ? ps : 4.0 * c->src.hx * c->src.hy * fmax(c->src.c.z, 1e-3);
+	c->inner_abs = frac * *abs_flux / sw;
 	return ERR_OK;
 }
 
