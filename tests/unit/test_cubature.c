@@ -79,7 +79,7 @@ test_rule_not_exact_at_degree_14(void **state)
 static void
 test_rule_shape(void **state)
 {
-	/* cubature.md §1: the published rounded generators. */
+	/* doc/cubature.md §1: the published rounded generators. */
 	static const double published[CUB_NORBITS][2] = {
 		{ 0, 0 }, { 0.99099, 0 }, { 0.62839, 0 }, { 0.91949, 0.91949 },
 		{ 0.69732, 0.69732 }, { 0.38057, 0.38057 }, { 0.97085, 0.63903 },
@@ -162,7 +162,7 @@ test_null_rules_orthogonal_with_rule_norm(void **state)
 		}
 }
 
-/* The estimator against the cases of cubature.md §2, worked by hand. */
+/* The estimator against the cases of doc/cubature.md §2, worked by hand. */
 static void
 test_null_error_cases(void **state)
 {
