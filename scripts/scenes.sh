@@ -17,7 +17,7 @@
 
 SCENES="fig07-gloss fig08-haze fig13-vases fig15-vases-coat fig16-shells"
 # Small scenes of single features, for scripts/regress only.
-REGRESS_SCENES="aniso alias"
+REGRESS_SCENES="aniso alias glass"
 
 TILES_GLOSS="80 60 40 20"           # 20 degree gloss, Figure 7
 TILES_HAZE="10 60 110 160"          # 2 degree haze at gloss 100, Figure 8
@@ -34,6 +34,7 @@ scene_view() {
 	tile) echo "$top/scenes/tile.vf" ;;
 	aniso) echo "$top/scenes/aniso.vf" ;;
 	alias) echo "$top/scenes/alias.vf" ;;
+	glass) echo "$top/scenes/glass.vf" ;;
 	esac
 }
 
@@ -63,6 +64,7 @@ scene_files() {
 		echo "$o/aniso-plastic2.rad $o/aniso-metal2.rad" \
 			"$top/scenes/aniso.rad" ;;
 	alias) echo "$top/scenes/alias.rad" ;;
+	glass) echo "$top/scenes/glass.rad" ;;
 	esac
 }
 

@@ -281,6 +281,19 @@ build_mats(render_ctx *c, err_rec *e)
 			m->au = a[4];
 			m->av = a[5];
 			break;
+		case SCENE_GLASS:
+			m->kind = RT_GLASS;
+			memcpy(m->col, a, sizeof m->col);
+			m->rindex = sp->nreal == 4 ? a[3] : 1.52;
+			break;
+		case SCENE_TRANS:
+			m->kind = RT_TRANS;
+			memcpy(m->col, a, sizeof m->col);
+			m->spec = a[3];
+			m->alpha2 = a[4] * a[4];
+			m->trans = a[5];
+			m->tspec = a[6];
+			break;
 		case SCENE_TEXFUNC:
 			m->kind = RT_TEXFUNC;
 			break;
@@ -443,6 +456,24 @@ analyse(render_ctx *c)
 			if (m->spec > RT_FTINY && m->spec - RT_FTINY > c->o.st)
 				glossy = 1;
 			break;
+		case RT_GLASS:
+			spec = 1;
+			c->has_trans = 1;
+			break;
+		case RT_TRANS: {
+			/* what is not reflected specularly: at most 1 - spec */
+			double ts = m->trans * m->tspec * (1 - m->spec);
+
+			if (m->alpha2 <= RT_FTINY && (m->spec > RT_FTINY ||
+			    ts > RT_FTINY))
+				spec = 1;
+			if (m->alpha2 <= RT_FTINY && ts > RT_FTINY)
+				c->has_trans = 1;
+			if (m->alpha2 > RT_FTINY && (m->spec - RT_FTINY > c->o.st ||
+			    ts - RT_FTINY > c->o.st))
+				glossy = 1;
+			break;
+		}
 		case RT_BRTDFUNC: {
 			int j;
 
@@ -462,8 +493,8 @@ analyse(render_ctx *c)
 	if (!c->do_direct)
 		add_plan(c, "direct light: off (the scene has no light sources)");
 	if (!spec)
-		add_plan(c, "mirror rays: off (no mirror, smooth plastic or metal, "
-			"or BRTDfunc mirror or transmission)");
+		add_plan(c, "mirror rays: off (no mirror, glass, smooth plastic, "
+			"metal or trans, or BRTDfunc mirror or transmission)");
 	if (!glossy)
 		add_plan(c, "glossy rays: off (no rough plastic or metal with spec "
 			"above -st %g)", c->o.st);

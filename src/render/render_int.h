@@ -114,7 +114,8 @@ void rt_frame(vec3 n, vec3 *u, vec3 *v);
 
 enum rt_mat_kind {
 	RT_PLASTIC, RT_METAL, RT_MIRROR, RT_LIGHT, RT_GLOW, RT_PLASFUNC,
-	RT_METFUNC, RT_BRTDFUNC, RT_TEXFUNC, RT_PLASTIC2, RT_METAL2
+	RT_METFUNC, RT_BRTDFUNC, RT_TEXFUNC, RT_PLASTIC2, RT_METAL2, RT_GLASS,
+	RT_TRANS
 };
 
 struct rt_func;
@@ -125,6 +126,10 @@ typedef struct rt_mat {
 	double col[3];
 	double spec, alpha2;
 	double au, av;          /* plastic2, metal2: roughness along u, v */
+	double rindex;          /* glass: refractive index */
+	double trans, tspec;    /* trans: transmissivity, transmitted
+				   specularity (fractions of what is not
+				   reflected specularly) */
 	double emit[3];         /* light, glow */
 	double maxrad;          /* glow */
 	int used;               /* some surface uses it */
@@ -207,7 +212,8 @@ struct render_ctx {
 	double eps;             /* ray start offset for curved surfaces */
 	const brdf_model *gmd;
 	int do_specular, do_glossy, do_ambient, do_direct, do_func;
-	int has_trans;          /* some BRTDfunc transmits: shadows look */
+	int has_trans;          /* some BRTDfunc, glass or trans transmits:
+				   shadow rays look through */
 	char *plan[RT_PLAN_MAX];
 	int nplan;
 	char *warn[RT_PLAN_MAX];

@@ -1,26 +1,13 @@
 /*
  * render_shade.c -- tracing and shading: Radiance's light, glow, mirror,
- * plastic, metal and function materials, direct light with shadow rays,
+ * plastic, metal and function materials (glass and trans in
+ * render_glass.c), direct light with shadow rays,
  * glossy and diffuse interreflection.
  */
-#include "render_int.h"
+#include "render_shade.h"
 #include "render_func.h"
 
 #include <string.h>
-
-/* A point being shaded. */
-typedef struct shade_pt {
-	vec3 p;                 /* hit point */
-	vec3 d;                 /* ray direction (unit, eye to surface) */
-	vec3 ng;                /* surface normal as the scene defines it */
-	vec3 n;                 /* normal turned toward the ray */
-	double rod;             /* -d . ng: negative for a back hit */
-	double pdot;            /* -d . n >= 0 */
-	double t;               /* ray length */
-	int prim;
-	int flat;
-	int bent;               /* a texture perturbed the normal */
-} shade_pt;
 
 /*
  * The mirror direction about the shading normal (pdot its cosine with
@@ -39,10 +26,6 @@ mirror_dir(const shade_pt *sp, double pdot)
 	v3_normalize(&r);
 	return r;
 }
-
-/* Coefficient (times omega) of a source sample in direction l. */
-typedef void (*dir_fn)(rt_thread *t, void *ctx, vec3 l, double omega,
-	double coef[3]);
 
 static int
 child_ok(const render_ctx *c, int depth, double weight)
@@ -173,8 +156,12 @@ sample_source(const render_ctx *c, const rt_source *s, vec3 x, double u1,
 	return 1;
 }
 
+static void hit_point(rt_thread *t, vec3 org, vec3 dir, const rt_hit *h,
+	shade_pt *sp);
+
 /* BRTDfunc surfaces with transmission pass shadow rays on, scaled by
- * their rtrns.. coefficients (as Radiance's shadow rays do). */
+ * their rtrns.. coefficients, and so do glass and smooth trans (as
+ * Radiance's shadow rays do). */
 static int
 shadow_through(rt_thread *t, const shade_pt *sp, vec3 l, double tmax,
 	double tr[3])
@@ -196,6 +183,14 @@ shadow_through(rt_thread *t, const shade_pt *sp, vec3 l, double tmax,
 			return 1;
 		p = &c->prims[h.prim];
 		m = &c->mats[p->mat];
+		if (m->kind == RT_GLASS || m->kind == RT_TRANS) {
+			shade_pt hp;
+
+			hit_point(t, o, l, &h, &hp);
+			if (!rt_shadow_glass(m, &hp, tc))
+				return 0;
+			goto passed;
+		}
 		if (m->kind != RT_BRTDFUNC || !rt_func_transmits(m))
 			return 0;
 		fr.d = l;
@@ -211,11 +206,12 @@ shadow_through(rt_thread *t, const shade_pt *sp, vec3 l, double tmax,
 			t->st.func_errors++;
 			return 0;
 		}
+passed:
 		for (i = 0; i < 3; i++)
 			tr[i] *= tc[i] > 0 ? tc[i] : 0;
 		if (!(tr[0] > RT_FTINY || tr[1] > RT_FTINY || tr[2] > RT_FTINY))
 			return 0;
-		o = fr.p;
+		o = v3_add(o, v3_scale(l, h.t));
 		tmax -= h.t;
 		skip = p->flat ? h.prim : -1;
 	}
@@ -338,35 +334,42 @@ ambient(rt_thread *t, const shade_pt *sp, vec3 n, const double coef[3],
 
 /* ---- plastic, metal, plastic2, metal2 ------------------------------------ */
 
-typedef struct normal_dat {
-	const shade_pt *sp;
-	double mcol[3];         /* C */
-	double scol[3];         /* S s */
-	double rdiff, rspec;
-	double au2, av2;        /* lobe roughness^2 along u and v */
-	int refl, pure;
-	int fresnel;            /* pure, with the Fresnel estimate */
-	vec3 u, v;              /* tangent frame about n (the lobe's axes) */
-} normal_dat;
-
 static void
 dir_normal(rt_thread *t, void *ctx, vec3 l, double omega, double coef[3])
 {
 	const normal_dat *nd = ctx;
 	const shade_pt *sp = nd->sp;
-	double ldot = v3_dot(sp->n, l), dt;
+	double ldot = v3_dot(sp->n, l), dt, fres = 1;
 	int i;
 
-	if (ldot <= RT_FTINY)
-		return;                 /* grazing or behind: no transmission */
-	if (nd->rdiff > RT_FTINY) {
-		/* a smooth surface with a Fresnel-adjusted mirror reflects
-		 * that fraction of each light away from the diffuse part, at
-		 * the light's angle (normal.c's dirnorm) */
-		double rdiff = nd->fresnel ? nd->rdiff * (1 - RT_FRESNEL(ldot)) :
-			nd->rdiff;
+	if (ldot < 0 ? nd->trans <= RT_FTINY : nd->trans >= 1 - RT_FTINY)
+		return;                 /* nothing on the light's side */
+	/* a smooth surface with a Fresnel-adjusted mirror reflects that
+	 * fraction of each light away from the diffuse parts, at the light's
+	 * angle (normal.c's dirnorm) */
+	if (nd->fresnel)
+		fres = 1 - RT_FRESNEL(fabs(ldot));
+	if (ldot < -RT_FTINY) {
+		/* trans: diffuse and Gaussian transmission about prdir, the
+		 * lobe widened by the source, always of the material colour */
+		dt = nd->tdiff > RT_FTINY ? -ldot * omega * nd->tdiff * fres /
+			NUM_PI : 0;
+		if (nd->tspec > RT_FTINY && !nd->pure) {
+			double a2 = nd->au2 + omega / NUM_PI;
+			double g = exp((2 * v3_dot(nd->prdir, l) - 2) / a2) /
+				(NUM_PI * a2);
 
-		dt = ldot * omega * rdiff / NUM_PI;
+			if (g > RT_FTINY)
+				dt += g * nd->tspec * omega * sqrt(-ldot / sp->pdot);
+		}
+		for (i = 0; i < 3; i++)
+			coef[i] += nd->mcol[i] * dt;
+		return;
+	}
+	if (ldot <= RT_FTINY)
+		return;                 /* grazing */
+	if (nd->rdiff > RT_FTINY) {
+		dt = ldot * omega * nd->rdiff * fres / NUM_PI;
 		for (i = 0; i < 3; i++)
 			coef[i] += nd->mcol[i] * dt;
 	}
@@ -409,8 +412,8 @@ shade_lobe(rt_thread *t, normal_dat *nd, const shade_pt *sp, double pdot,
 				spawn_skip(sp), rgb);
 			add_scaled(out, nd->scol, rgb, 1);
 		}
-		if (nd->rdiff <= RT_FTINY)
-			return;
+		if (nd->rdiff <= RT_FTINY && nd->tdiff <= RT_FTINY)
+			return;         /* 100 % pure specular */
 	}
 	if (nd->refl && !nd->pure && !rblt) {
 		/* one glossy ray from the registry's ward-gmd sampling */
@@ -454,6 +457,7 @@ shade_normal(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 	double rspec = m->spec, fest = 0, pdot = fmax(sp->pdot, 0.001);
 	int i;
 
+	memset(&nd, 0, sizeof nd);
 	nd.sp = sp;
 	memcpy(nd.mcol, m->col, sizeof nd.mcol);
 	nd.au2 = nd.av2 = m->alpha2;
@@ -496,6 +500,7 @@ shade_aniso(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 	vec3 u;
 	int i;
 
+	memset(&nd, 0, sizeof nd);
 	nd.sp = sp;
 	memcpy(nd.mcol, m->col, sizeof nd.mcol);
 	nd.au2 = m->au * m->au;
@@ -733,6 +738,7 @@ apply_textures(rt_thread *t, const rt_prim *p, shade_pt *sp)
 			pn = v3_normalize(&sum) == 0 ? sum : sp->ng;
 		}
 	}
+	sp->pert = pert;
 	sp->bent = v3_dot(pert, pert) > RT_FTINY * RT_FTINY;
 	newdot = -v3_dot(sp->d, pn);
 	if ((newdot > 0) != (sp->rod > 0)) {
@@ -746,6 +752,33 @@ apply_textures(rt_thread *t, const rt_prim *p, shade_pt *sp)
 		sp->n = pn;
 		sp->pdot = newdot;
 	}
+}
+
+/* The point where a ray from org along dir meets h, textures applied. */
+static void
+hit_point(rt_thread *t, vec3 org, vec3 dir, const rt_hit *h, shade_pt *sp)
+{
+	const rt_prim *p = &t->c->prims[h->prim];
+	const rt_mat *m = &t->c->mats[p->mat];
+
+	sp->p = v3_add(org, v3_scale(dir, h->t));
+	sp->d = dir;
+	sp->t = h->t;
+	sp->prim = h->prim;
+	sp->flat = p->flat;
+	sp->bent = 0;
+	sp->pert = v3(0, 0, 0);
+	sp->ng = rt_prim_normal(p, sp->p);
+	sp->rod = -v3_dot(dir, sp->ng);
+	if (sp->rod < 0) {
+		sp->n = v3_scale(sp->ng, -1);
+		sp->pdot = -sp->rod;
+	} else {
+		sp->n = sp->ng;
+		sp->pdot = sp->rod;
+	}
+	if (p->textured && m->kind != RT_LIGHT && m->kind != RT_GLOW)
+		apply_textures(t, p, sp);
 }
 
 void
@@ -778,23 +811,7 @@ rt_trace_dist(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,
 	*dist = h.t;
 	p = &c->prims[h.prim];
 	m = &c->mats[p->mat];
-	sp.p = v3_add(org, v3_scale(dir, h.t));
-	sp.d = dir;
-	sp.t = h.t;
-	sp.prim = h.prim;
-	sp.flat = p->flat;
-	sp.bent = 0;
-	sp.ng = rt_prim_normal(p, sp.p);
-	sp.rod = -v3_dot(dir, sp.ng);
-	if (sp.rod < 0) {
-		sp.n = v3_scale(sp.ng, -1);
-		sp.pdot = -sp.rod;
-	} else {
-		sp.n = sp.ng;
-		sp.pdot = sp.rod;
-	}
-	if (p->textured && m->kind != RT_LIGHT && m->kind != RT_GLOW)
-		apply_textures(t, p, &sp);
+	hit_point(t, org, dir, &h, &sp);
 	switch (m->kind) {
 	case RT_LIGHT:
 	case RT_GLOW:
@@ -823,8 +840,61 @@ rt_trace_dist(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,
 	case RT_METAL2:
 		shade_aniso(t, m, &sp, depth, weight, crtype, abdepth, out);
 		return;
+	case RT_GLASS:
+		rt_shade_glass(t, m, &sp, depth, weight, crtype, abdepth, out);
+		return;
+	case RT_TRANS:
+		rt_shade_trans(t, m, &sp, depth, weight, crtype, abdepth, out);
+		return;
 	default:
 		shade_func(t, m, &sp, depth, weight, crtype, abdepth, out);
 		return;
 	}
+}
+
+/* ---- for the material files (render_shade.h) ------------------------- */
+
+int
+rt_child_ok(const render_ctx *c, int depth, double weight)
+{
+	return child_ok(c, depth, weight);
+}
+
+void
+rt_add_scaled(double out[3], const double a[3], const double b[3], double s)
+{
+	add_scaled(out, a, b, s);
+}
+
+int
+rt_spawn_skip(const shade_pt *sp)
+{
+	return spawn_skip(sp);
+}
+
+vec3
+rt_mirror_dir(const shade_pt *sp, double pdot)
+{
+	return mirror_dir(sp, pdot);
+}
+
+void
+rt_direct(rt_thread *t, const shade_pt *sp, dir_fn fn, void *ctx,
+	double out[3])
+{
+	direct(t, sp, fn, ctx, out);
+}
+
+void
+rt_ambient(rt_thread *t, const shade_pt *sp, vec3 n, const double coef[3],
+	int depth, double weight, int crtype, int abdepth, double out[3])
+{
+	ambient(t, sp, n, coef, depth, weight, crtype, abdepth, out);
+}
+
+void
+rt_shade_lobe(rt_thread *t, normal_dat *nd, const shade_pt *sp, double pdot,
+	int depth, double weight, int crtype, int abdepth, double out[3])
+{
+	shade_lobe(t, nd, sp, pdot, depth, weight, crtype, abdepth, out);
 }

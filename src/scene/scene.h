@@ -18,7 +18,9 @@
  *	           plasfunc metfunc (2+ strings, 4+ reals),
  *	           BRTDfunc (10+ strings, 9+ reals),
  *	           plastic2 metal2 (4+ strings: ux uy uz funcfile [transform],
- *	           6 reals, both roughnesses above 1e-6)
+ *	           6 reals, both roughnesses above 1e-6),
+ *	           glass (3 reals, or 4 with a refractive index >= 1),
+ *	           trans (7 reals, the last two in [0, 1])
  *	textures   texfunc (4+ strings, any reals): a normal perturbation
  *	surfaces   sphere bubble (4), polygon (3n, n >= 3), cone cup (8),
  *	           cylinder tube (7), ring (8), source (4)
@@ -50,7 +52,7 @@ typedef enum scene_kind {
 	/* materials */
 	SCENE_PLASTIC, SCENE_METAL, SCENE_MIRROR, SCENE_LIGHT, SCENE_GLOW,
 	SCENE_PLASFUNC, SCENE_METFUNC, SCENE_BRTDFUNC, SCENE_PLASTIC2,
-	SCENE_METAL2,
+	SCENE_METAL2, SCENE_GLASS, SCENE_TRANS,
 	/* textures (in the modifiers' list) */
 	SCENE_TEXFUNC,
 	/* surfaces */

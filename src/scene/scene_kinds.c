@@ -20,6 +20,8 @@ static const scene_kind_info kinds[] = {
 	{ "BRTDfunc", SCENE_BRTDFUNC, 10, -1, 9, -1 },
 	{ "plastic2", SCENE_PLASTIC2, 4, -1, 6, 6 },
 	{ "metal2",   SCENE_METAL2,   4, -1, 6, 6 },
+	{ "glass",    SCENE_GLASS,    0, 0, 3, 4 },
+	{ "trans",    SCENE_TRANS,    0, 0, 7, 7 },
 	{ "texfunc",  SCENE_TEXFUNC,  4, -1, 0, -1 },
 	{ "sphere",   SCENE_SPHERE,   0, 0, 4, 4 },
 	{ "bubble",   SCENE_BUBBLE,   0, 0, 4, 4 },
@@ -34,7 +36,7 @@ static const scene_kind_info kinds[] = {
 
 /* Radiance types this reader knows of but does not render. */
 static const char *const unsupported[] = {
-	"trans", "glass", "dielectric", "interface", "trans2", "spotlight",
+	"dielectric", "interface", "trans2", "spotlight",
 	"illum", "mist", "antimatter", "prism1", "prism2", "plasdata",
 	"metdata", "transfunc", "transdata", "BSDF", "aBSDF", "ashik2",
 	"WGMDfunc", "texdata", "colorfunc", "brightfunc", "colordata",
@@ -185,6 +187,19 @@ scene_check_prim(scene_reader *r, const scene_prim *p, long line)
 		if (!(a[4] > 1e-6 && a[5] > 1e-6))
 			return err_set_at(r->e, ERR_INPUT, r->file, line,
 				"%s '%s': both roughnesses must exceed 1e-6", t, n);
+		break;
+	case SCENE_GLASS:
+		/* below 1 a thin sheet would reflect totally at some angles */
+		if (p->nreal == 4 && !(a[3] >= 1))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"glass '%s': refractive index %g must be at least 1",
+				n, a[3]);
+		break;
+	case SCENE_TRANS:
+		if (!(a[5] >= 0 && a[5] <= 1 && a[6] >= 0 && a[6] <= 1))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"trans '%s': transmissivity and transmitted "
+				"specularity must be in [0, 1]", n);
 		break;
 	case SCENE_MIRROR:
 		break;

@@ -159,7 +159,8 @@ static const struct bad_case {
 	const char *fragment;
 } bad_cases[] = {
 	{ "void plastik m 0 0 5 1 1 1 0 0\n", 1, "unknown type 'plastik'" },
-	{ "void glass g 0 0 3 1 1 1\n", 1, "type 'glass' is not supported" },
+	{ "void dielectric g 0 0 5 1 1 1 1.5 0\n", 1,
+		"type 'dielectric' is not supported" },
 	{ "void alias a b\n", 1, "no modifier 'b' defined before it" },
 	{ "void plastic m 0 0 5 1 1 1 0 0\nm sphere s 0 0 4 0 0 0 1\n"
 	  "void alias a s\n", 3, "surfaces cannot be aliased" },
