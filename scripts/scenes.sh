@@ -17,7 +17,7 @@
 
 SCENES="fig07-gloss fig08-haze fig13-vases fig15-vases-coat fig16-shells"
 # Small scenes of single features, for scripts/regress only.
-REGRESS_SCENES="aniso alias glass"
+REGRESS_SCENES="aniso alias glass pattern lights data"
 
 TILES_GLOSS="80 60 40 20"           # 20 degree gloss, Figure 7
 TILES_HAZE="10 60 110 160"          # 2 degree haze at gloss 100, Figure 8
@@ -35,6 +35,9 @@ scene_view() {
 	aniso) echo "$top/scenes/aniso.vf" ;;
 	alias) echo "$top/scenes/alias.vf" ;;
 	glass) echo "$top/scenes/glass.vf" ;;
+	pattern) echo "$top/scenes/pattern.vf" ;;
+	lights) echo "$top/scenes/lights.vf" ;;
+	data) echo "$top/scenes/data.vf" ;;
 	esac
 }
 
@@ -65,6 +68,9 @@ scene_files() {
 			"$top/scenes/aniso.rad" ;;
 	alias) echo "$top/scenes/alias.rad" ;;
 	glass) echo "$top/scenes/glass.rad" ;;
+	pattern) echo "$top/scenes/pattern.rad" ;;
+	lights) echo "$top/scenes/lights.rad" ;;
+	data) echo "$top/scenes/data.rad" ;;
 	esac
 }
 

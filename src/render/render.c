@@ -220,6 +220,24 @@ build_prims(render_ctx *c, err_rec *e)
 	return ERR_OK;
 }
 
+static void mark_alternates(render_ctx *c);
+
+/* The latest modifier called name before modifier i, as Radiance's
+ * lastmod finds it (the reader checked that there is one), or -1 for
+ * void. */
+static int
+find_before(const scene *s, int i, const char *name)
+{
+	int j;
+
+	if (strcmp(name, "void") == 0)
+		return -1;
+	for (j = i - 1; j >= 0; j--)
+		if (strcmp(s->mat[j].name, name) == 0)
+			return j;
+	return -1;
+}
+
 static int
 build_mats(render_ctx *c, err_rec *e)
 {
@@ -262,6 +280,29 @@ build_mats(render_ctx *c, err_rec *e)
 			memcpy(m->emit, a, sizeof m->emit);
 			m->maxrad = sp->kind == SCENE_GLOW ? a[3] : 0;
 			break;
+		case SCENE_SPOTLIGHT:
+			m->kind = RT_LIGHT;
+			memcpy(m->emit, a, sizeof m->emit);
+			m->spot = 1;
+			m->spot_cos = cos(a[3] / 2 * NUM_DEGREE);
+			m->aim = vget(a + 4);
+			m->flen = v3_len(m->aim);
+			m->aim = v3_scale(m->aim, 1 / m->flen);
+			break;
+		case SCENE_ILLUM: {
+			int j = sp->nstr == 1 ? find_before(s, i, sp->str[0]) : -1;
+
+			m->kind = RT_ILLUM;
+			memcpy(m->emit, a, sizeof m->emit);
+			m->alt = j >= 0 ? scene_chain_material(s, j) : -1;
+			break;
+		}
+		case SCENE_MIXFUNC:
+		case SCENE_MIXTEX:
+			m->kind = sp->kind == SCENE_MIXFUNC ? RT_MIXFUNC : RT_MIXTEX;
+			m->side[0] = find_before(s, i, sp->str[0]);
+			m->side[1] = find_before(s, i, sp->str[1]);
+			break;
 		case SCENE_PLASFUNC:
 		case SCENE_METFUNC:
 			m->kind = sp->kind == SCENE_PLASFUNC ? RT_PLASFUNC :
@@ -297,18 +338,61 @@ build_mats(render_ctx *c, err_rec *e)
 		case SCENE_TEXFUNC:
 			m->kind = RT_TEXFUNC;
 			break;
+		case SCENE_COLORFUNC:
+			m->kind = RT_COLORFUNC;
+			break;
+		case SCENE_BRIGHTFUNC:
+			m->kind = RT_BRIGHTFUNC;
+			break;
+		case SCENE_BRIGHTDATA:
+			m->kind = RT_BRIGHTDATA;
+			break;
+		case SCENE_COLORDATA:
+			m->kind = RT_COLORDATA;
+			break;
+		case SCENE_COLORPICT:
+			m->kind = RT_COLORPICT;
+			break;
 		default:
 			return err_set_at(e, ERR_INPUT, sp->loc.file, sp->loc.line,
 				"'%s' is not a material", sp->name);
 		}
 	}
+	mark_alternates(c);
 	return ERR_OK;
+}
+
+/* An illum's alternate material shades every ray not aimed at it, a
+ * mixture's sides what they mix; both name modifiers defined before
+ * them, so one pass from the last modifier down marks them all. */
+static void
+mark_alternates(render_ctx *c)
+{
+	int i, k, m;
+
+	for (i = c->nmats - 1; i >= 0; i--) {
+		const rt_mat *x = &c->mats[i];
+
+		if (!x->used)
+			continue;
+		for (k = 0; k < 3; k++) {
+			if (x->kind == RT_ILLUM)
+				m = k == 0 ? x->alt : -1;
+			else if (x->kind == RT_MIXFUNC || x->kind == RT_MIXTEX)
+				m = k < 2 ? x->side[k] : -1;
+			else
+				m = -1;
+			for (; m >= 0; m = c->s->mat[m].modifier)
+				c->mats[m].used = 1;
+		}
+	}
 }
 
 static int
 is_source_mat(const rt_mat *m)
 {
-	return m->kind == RT_LIGHT || (m->kind == RT_GLOW && m->maxrad > 0);
+	return m->kind == RT_LIGHT || m->kind == RT_ILLUM ||
+		(m->kind == RT_GLOW && m->maxrad > 0);
 }
 
 static int
@@ -342,15 +426,18 @@ build_sources(render_ctx *c, err_rec *e)
 		if (sp->kind != SCENE_SOURCE)
 			prim++;
 		src.mat = mi;
+		src.surf = i;
+		src.patterned = has_texture(s, sp->modifier, mi);
 		src.def = sp;
 		src.skip_from = -1;
 		if (sp->kind == SCENE_SOURCE) {
 			double half = sp->real[3] / 2 * NUM_DEGREE;
 
-			if (m->kind != RT_LIGHT && m->kind != RT_GLOW)
+			if (m->kind != RT_LIGHT && m->kind != RT_GLOW &&
+			    m->kind != RT_ILLUM)
 				return err_set_at(e, ERR_INPUT, sp->loc.file,
-					sp->loc.line, "source '%s' needs a light or glow "
-					"material, not %s '%s'", sp->name,
+					sp->loc.line, "source '%s' needs a light, glow "
+					"or illum material, not %s '%s'", sp->name,
 					scene_kind_name(m->def->kind), m->def->name);
 			src.kind = RT_SRC_DISTANT;
 			src.prim = -1;
@@ -458,6 +545,12 @@ analyse(render_ctx *c)
 			break;
 		case RT_GLASS:
 			spec = 1;
+			c->has_trans = 1;
+			break;
+		case RT_ILLUM:
+		case RT_MIXFUNC:
+			/* other sources' shadow rays pass it, or meet its
+			 * alternate material; a mixture may have a void side */
 			c->has_trans = 1;
 			break;
 		case RT_TRANS: {

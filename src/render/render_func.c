@@ -39,6 +39,14 @@ static const char *const orient_names[3] = {
 	"vtrace.ux", "vtrace.uy", "vtrace.uz"
 };
 
+static const char *const colour_names[3] = {
+	"vtrace.red", "vtrace.green", "vtrace.blue"
+};
+
+static const char *const coord_names[RT_DATA_MAXDIM] = {
+	"vtrace.x0", "vtrace.x1", "vtrace.x2", "vtrace.x3", "vtrace.x4"
+};
+
 struct rt_func {
 	cal_prog *prog;
 	int fn[3];              /* function per channel, -1 for "0" */
@@ -49,6 +57,10 @@ struct rt_func {
 	int owner;              /* the material that made the program */
 	int has_xf;             /* plastic2, metal2: transform arguments */
 	rt_xf xf;
+	int fn_nargs[3];        /* data patterns: arguments of fn[] */
+	rt_data *data[3];       /* data patterns: the arrays per channel (the
+				   same one repeated when files repeat) */
+	int ncoord;             /* data patterns: coordinates */
 };
 
 /* Per-thread: two states per material (NULL for other materials), one
@@ -66,18 +78,39 @@ is_aniso(const rt_mat *m)
 }
 
 static int
+is_pattern(const rt_mat *m)
+{
+	return m->kind == RT_COLORFUNC || m->kind == RT_BRIGHTFUNC;
+}
+
+static int
+is_data(const rt_mat *m)
+{
+	return m->kind == RT_BRIGHTDATA || m->kind == RT_COLORDATA ||
+		m->kind == RT_COLORPICT;
+}
+
+static int
+is_mix(const rt_mat *m)
+{
+	return m->kind == RT_MIXFUNC || m->kind == RT_MIXTEX;
+}
+
+static int
 is_func(const rt_mat *m)
 {
 	return m->kind == RT_PLASFUNC || m->kind == RT_METFUNC ||
-		m->kind == RT_BRTDFUNC || m->kind == RT_TEXFUNC || is_aniso(m);
+		m->kind == RT_BRTDFUNC || rt_is_texture(m->kind) || is_aniso(m) ||
+		is_mix(m) || is_data(m);
 }
 
-/* Textures and orientations are evaluated at once, never interleaved
- * with another, so the materials sharing a program share its states. */
+/* Textures, patterns and orientations are evaluated at once, never
+ * interleaved with another, so the materials sharing a program share its
+ * states. */
 static int
 shares_state(const rt_mat *m)
 {
-	return m->kind == RT_TEXFUNC || is_aniso(m);
+	return rt_is_texture(m->kind) || is_aniso(m);
 }
 
 static void
@@ -123,29 +156,109 @@ same_program(const scene_prim *a, const scene_prim *b)
 	return 1;
 }
 
+/*
+ * The data of brightdata (one file), colordata (three, the same file
+ * read once) or colorpict (a picture), found on the function path, and
+ * the number of coordinates their expressions must give.
+ */
+static int
+load_data(render_ctx *c, rt_mat *m, struct rt_func *f, err_rec *e)
+{
+	const scene_prim *d = m->def;
+	char path[4096];
+	int i, n = m->kind == RT_BRIGHTDATA ? 1 : 3, first = n == 1 ? 1 : 3;
+	int rc;
+
+	if (m->kind == RT_COLORPICT) {
+		if ((rc = scene_find_file(d->str[3], c->o.raypath, path,
+			sizeof path, e)) != ERR_OK ||
+		    (rc = rt_pict_load(path, f->data, e)) != ERR_OK)
+			return mat_error(m, e, rc);
+		f->ncoord = 2;
+		return ERR_OK;
+	}
+	for (i = 0; i < n; i++) {
+		if (i > 0 && strcmp(d->str[first], d->str[first + i]) == 0)
+			continue;       /* the first file again: its values */
+		if ((rc = scene_find_file(d->str[first + i], c->o.raypath, path,
+			sizeof path, e)) != ERR_OK ||
+		    (rc = rt_data_load(path, d->str[first + i], &f->data[i],
+			e)) != ERR_OK)
+			return mat_error(m, e, rc);
+		if (i > 0 && f->data[i]->nd != f->data[0]->nd)
+			return err_set_at(e, ERR_INPUT, d->loc.file, d->loc.line,
+				"%s '%s': '%s' has %d dimensions, '%s' %d",
+				scene_kind_name(d->kind), d->name, d->str[first + i],
+				f->data[i]->nd, d->str[first], f->data[0]->nd);
+	}
+	f->ncoord = f->data[0]->nd;
+	return ERR_OK;
+}
+
+/* A data pattern's functions of the values (p_data.c): brightdata's of
+ * one, the first of colordata's and colorpict's of all three, the others
+ * of their own channel's value when they take fewer than three. */
+static int
+data_functions(rt_mat *m, struct rt_func *f, err_rec *e)
+{
+	const scene_prim *d = m->def;
+	int i, np;
+
+	for (i = 0; i < (m->kind == RT_BRIGHTDATA ? 1 : 3); i++) {
+		f->same[i] = i;
+		f->fn_nargs[i] = m->kind == RT_BRIGHTDATA ? 1 : 3;
+		if (i > 0 && cal_prog_lookup(f->prog, d->str[i], &np) >= 0 &&
+		    np < 3)
+			f->fn_nargs[i] = 1;
+		if ((f->fn[i] = cal_prog_function(f->prog, d->str[i],
+			f->fn_nargs[i], e)) < 0)
+			return mat_error(m, e, f->fn[i]);
+	}
+	return ERR_OK;
+}
+
 static int
 prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 {
 	const scene_prim *d = m->def;
 	int brtd = m->kind == RT_BRTDFUNC, tex = m->kind == RT_TEXFUNC;
-	int aniso = is_aniso(m);
-	int nfixed = brtd ? 10 : tex || aniso ? 4 : 2;
-	int nexpr = brtd ? 6 : tex || aniso ? 3 : 0;
+	int aniso = is_aniso(m), pat = is_pattern(m) || is_mix(m);
+	int cfunc = m->kind == RT_COLORFUNC, mix = is_mix(m), dat = is_data(m);
+	int dfirst = m->kind == RT_BRIGHTDATA ? 3 : m->kind == RT_COLORDATA ?
+		7 : 5;                  /* data: the first coordinate */
+	int nfixed = brtd ? 10 : tex || aniso || cfunc || mix ? 4 : 2;
+	int nexpr = brtd ? 6 : tex || aniso || cfunc ? 3 : pat ? 1 : 0;
+	int eoff = mix ? 2 : 0;         /* the first expression's string */
 	const char *const *expr_names = tex ? pert_names : aniso ?
-		orient_names : coef_names;
-	const char *file = d->str[nfixed - 1];
+		orient_names : pat ? colour_names : coef_names;
+	const char *file;
 	struct rt_func *f;
 	int i, rc;
 
-	if (d->nstr > nfixed && !aniso)
-		return err_set_at(e, ERR_INPUT, d->loc.file, d->loc.line,
-			"%s '%s': transform arguments ('%s' ...) are not supported",
-			scene_kind_name(d->kind), d->name, d->str[nfixed]);
 	f = calloc(1, sizeof *f);
 	if (f == NULL)
 		return err_set(e, ERR_NOMEM, "out of memory");
 	m->func = f;
 	f->owner = (int)(m - c->mats);
+	if (dat) {
+		if ((rc = load_data(c, m, f, e)) != ERR_OK)
+			return rc;
+		nfixed = dfirst + f->ncoord;
+		nexpr = f->ncoord;
+		eoff = dfirst;
+		expr_names = coord_names;
+		if (d->nstr < nfixed)
+			return err_set_at(e, ERR_INPUT, d->loc.file, d->loc.line,
+				"%s '%s': its data need %d coordinate expressions, "
+				"it gives %d", scene_kind_name(d->kind), d->name,
+				f->ncoord, d->nstr - dfirst);
+	}
+	file = d->str[(dat ? dfirst : nfixed) - 1];
+	/* a pattern's or an orientation's transform places the function */
+	if (d->nstr > nfixed && !aniso && !pat && !dat)
+		return err_set_at(e, ERR_INPUT, d->loc.file, d->loc.line,
+			"%s '%s': transform arguments ('%s' ...) are not supported",
+			scene_kind_name(d->kind), d->name, d->str[nfixed]);
 	if (d->nstr > nfixed) {
 		f->has_xf = 1;
 		if ((rc = rt_xf_parse(&f->xf, d->nstr - nfixed, d->str + nfixed,
@@ -163,16 +276,17 @@ prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 		return mat_error(m, e, rc);
 	for (i = 0; i < nexpr; i++) {
 		char name[64], *text;
-		size_t len = strlen(d->str[i]) + 32;
+		size_t len = strlen(d->str[eoff + i]) + 32;
 
-		if (strchr(d->str[i], ';') != NULL)
+		if (strchr(d->str[eoff + i], ';') != NULL)
 			return err_set_at(e, ERR_INPUT, d->loc.file, d->loc.line,
 				"%s '%s': ';' in expression '%s'",
-				scene_kind_name(d->kind), d->name, d->str[i]);
+				scene_kind_name(d->kind), d->name, d->str[eoff + i]);
 		text = malloc(len);
 		if (text == NULL)
 			return err_set(e, ERR_NOMEM, "out of memory");
-		snprintf(text, len, "%s = %s;", expr_names[i], d->str[i]);
+		snprintf(text, len, "%s = %s;", expr_names[i],
+			d->str[eoff + i]);
 		snprintf(name, sizeof name, "%s:%ld", d->loc.file, d->loc.line);
 		rc = cal_prog_load_string(f->prog, name, text, e);
 		free(text);
@@ -190,7 +304,7 @@ prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 
 		f->same[i] = i;
 		f->fn[i] = -1;
-		if (tex || aniso || strcmp(name, "0") == 0)
+		if (tex || aniso || pat || dat || strcmp(name, "0") == 0)
 			continue;
 		for (j = 0; j < i; j++)
 			if (strcmp(name, brtd ? d->str[6 + j] : d->str[0]) == 0)
@@ -202,13 +316,15 @@ prepare_one(render_ctx *c, rt_mat *m, err_rec *e)
 	}
 	for (i = 0; i < 6; i++) {
 		f->coef[i] = -1;
-		if (i >= nexpr || strcmp(d->str[i], "0") == 0)
+		if (i >= nexpr || strcmp(d->str[eoff + i], "0") == 0)
 			continue;
 		if ((f->coef[i] = cal_prog_variable(f->prog, expr_names[i], e)) < 0)
 			return mat_error(m, e, f->coef[i]);
 		if (brtd && i >= 3)
 			c->has_trans = 1;
 	}
+	if (dat && (rc = data_functions(m, f, e)) != ERR_OK)
+		return rc;
 	for (i = 0; i < (int)cal_prog_warning_count(f->prog); i++)
 		add_warning(c, cal_prog_warning(f->prog, (size_t)i));
 	return ERR_OK;
@@ -253,6 +369,10 @@ rt_func_free(render_ctx *c)
 
 		c->mats[i].func = NULL;
 		if (f != NULL && f->owner == i) {
+			int k;
+
+			for (k = 0; k < 3; k++)
+				rt_data_free(f->data[k]);
 			cal_prog_free(f->prog);
 			free(f);
 		}
@@ -417,28 +537,39 @@ rt_func_coef(rt_thread *t, const rt_mat *m, int shadow, int which,
 }
 
 int
-rt_func_vector(rt_thread *t, const rt_mat *m, const rt_func_ray *r,
-	vec3 *out)
+rt_func_values(rt_thread *t, const rt_mat *m, const rt_func_ray *r,
+	double v[3])
 {
 	const struct rt_func *fn = m->func;
-	double v[3] = { 0, 0, 0 };
 	cal_state *st;
 	int i;
 
-	*out = v3(0, 0, 0);
+	v[0] = v[1] = v[2] = 0;
 	if (rt_func_set_ray(t, m, 0, r) != 0 || (st = state_of(t, m, 0)) == NULL)
 		return -1;
 	for (i = 0; i < 3; i++) {
 		err_rec e;
 
 		if (fn->coef[i] >= 0 &&
-		    cal_eval_var(st, fn->coef[i], &v[i], &e) != ERR_OK)
+		    cal_eval_var(st, fn->coef[i], &v[i], &e) != ERR_OK) {
+			v[0] = v[1] = v[2] = 0;
 			return func_failure(t, m, &e);
+		}
 	}
-	*out = v3(v[0], v[1], v[2]);
-	if (fn->has_xf)
-		*out = rt_xf_dir(&fn->xf, *out);
 	return 0;
+}
+
+int
+rt_func_vector(rt_thread *t, const rt_mat *m, const rt_func_ray *r,
+	vec3 *out)
+{
+	double v[3];
+	int rc = rt_func_values(t, m, r, v);
+
+	*out = v3(v[0], v[1], v[2]);
+	if (rc == 0 && m->func->has_xf)
+		*out = rt_xf_dir(&m->func->xf, *out);
+	return rc;
 }
 
 int
@@ -448,4 +579,46 @@ rt_func_transmits(const rt_mat *m)
 
 	return f != NULL && (f->coef[3] >= 0 || f->coef[4] >= 0 ||
 		f->coef[5] >= 0);
+}
+
+int
+rt_func_data_colour(rt_thread *t, const rt_mat *m, const rt_func_ray *r,
+	double c[3])
+{
+	const struct rt_func *fn = m->func;
+	double pt[RT_DATA_MAXDIM], val[3], out[3];
+	cal_state *st;
+	int i, n = m->kind == RT_BRIGHTDATA ? 1 : 3;
+
+	if (rt_func_set_ray(t, m, 0, r) != 0 || (st = state_of(t, m, 0)) == NULL)
+		return -1;
+	for (i = 0; i < fn->ncoord; i++) {
+		err_rec e;
+
+		pt[i] = 0;
+		if (fn->coef[i] >= 0 &&
+		    cal_eval_var(st, fn->coef[i], &pt[i], &e) != ERR_OK)
+			return func_failure(t, m, &e);
+	}
+	if (m->kind == RT_COLORPICT) {
+		double x = pt[0];       /* the picture runs up, then across */
+
+		pt[0] = pt[1];
+		pt[1] = x;
+	}
+	for (i = 0; i < n; i++) {
+		const rt_data *d = fn->data[i];
+
+		val[i] = d != NULL ? rt_data_value(d, pt) : val[0];
+	}
+	for (i = 0; i < n; i++) {
+		err_rec e;
+
+		if (cal_call(st, fn->fn[i], fn->fn_nargs[i] == 1 ? &val[i] : val,
+			fn->fn_nargs[i], &out[i], &e) != ERR_OK)
+			return func_failure(t, m, &e);
+	}
+	for (i = 0; i < 3; i++)
+		c[i] = out[i < n ? i : 0];
+	return 0;
 }

@@ -53,8 +53,11 @@ rt_shade_glass(rt_thread *t, const rt_mat *m, const shade_pt *sp,
 	const render_ctx *c = t->c;
 	double tc[3], rc[3], rgb[3], w;
 	vec3 dir;
+	int i;
 
 	glass_coef(m, sp->pdot, tc, rc);
+	for (i = 0; i < 3; i++)
+		tc[i] *= sp->pcol[i];   /* patterns colour the transmission */
 	if (glass_transmits(m)) {
 		w = weight * rt_bright(tc);
 		dir = sp->d;
@@ -107,6 +110,8 @@ rt_shadow_glass(const rt_mat *m, const shade_pt *sp, double tr[3])
 		if (!glass_transmits(m))
 			return 0;
 		glass_coef(m, sp->pdot, tr, rc);
+		for (i = 0; i < 3; i++)
+			tr[i] *= sp->pcol[i];
 		return 1;
 	}
 	/* trans: only its straight transmission passes shadow rays */
@@ -117,7 +122,7 @@ rt_shadow_glass(const rt_mat *m, const shade_pt *sp, double tr[3])
 	if (ts <= RT_FTINY)
 		return 0;
 	for (i = 0; i < 3; i++)
-		tr[i] = m->col[i] * ts;
+		tr[i] = m->col[i] * sp->pcol[i] * ts;
 	return 1;
 }
 
@@ -157,7 +162,8 @@ rt_shade_trans(rt_thread *t, const rt_mat *m, const shade_pt *sp,
 
 	memset(&nd, 0, sizeof nd);
 	nd.sp = sp;
-	memcpy(nd.mcol, m->col, sizeof nd.mcol);
+	for (i = 0; i < 3; i++)
+		nd.mcol[i] = m->col[i] * sp->pcol[i];
 	nd.au2 = nd.av2 = m->alpha2;
 	nd.pure = m->alpha2 <= RT_FTINY;
 	nd.rspec = trans_rspec(m, pdot, &fest);

@@ -115,8 +115,20 @@ void rt_frame(vec3 n, vec3 *u, vec3 *v);
 enum rt_mat_kind {
 	RT_PLASTIC, RT_METAL, RT_MIRROR, RT_LIGHT, RT_GLOW, RT_PLASFUNC,
 	RT_METFUNC, RT_BRTDFUNC, RT_TEXFUNC, RT_PLASTIC2, RT_METAL2, RT_GLASS,
-	RT_TRANS
+	RT_TRANS, RT_COLORFUNC, RT_BRIGHTFUNC, RT_ILLUM, RT_MIXFUNC, RT_MIXTEX,
+	RT_BRIGHTDATA, RT_COLORDATA, RT_COLORPICT
 };
+
+/* Modifiers that are no material: the texture, the patterns and their
+ * mixtures. */
+static inline int
+rt_is_texture(int kind)
+{
+	return kind == RT_TEXFUNC || kind == RT_COLORFUNC ||
+		kind == RT_BRIGHTFUNC || kind == RT_MIXTEX ||
+		kind == RT_BRIGHTDATA || kind == RT_COLORDATA ||
+		kind == RT_COLORPICT;
+}
 
 struct rt_func;
 
@@ -132,6 +144,15 @@ typedef struct rt_mat {
 				   reflected specularly) */
 	double emit[3];         /* light, glow */
 	double maxrad;          /* glow */
+	int side[2];            /* mixfunc: foreground and background
+				   modifiers, -1 void */
+	int alt;                /* illum: the material for every ray but
+				   those aimed at it as a source, -1 void
+				   (the ray passes on) */
+	int spot;               /* a spotlight (kind RT_LIGHT) */
+	vec3 aim;               /* spotlight: unit aim */
+	double spot_cos;        /* spotlight: cosine of the half cone angle */
+	double flen;            /* spotlight: length of the aim vector */
 	int used;               /* some surface uses it */
 	struct rt_func *func;   /* plasfunc, metfunc, BRTDfunc, texfunc;
 				   plastic2, metal2: the orientation */
@@ -143,7 +164,9 @@ enum rt_src_kind { RT_SRC_SPHERE, RT_SRC_POLYGON, RT_SRC_RING, RT_SRC_CYLINDER,
 typedef struct rt_source {
 	int kind;
 	int prim;               /* -1 for distant */
+	int surf;               /* scene surface */
 	int mat;
+	int patterned;          /* patterns modify its emission */
 	const scene_prim *def;
 	vec3 centre;            /* for glow radii */
 	double maxrad;          /* > 0: only points this near are lit */

@@ -158,6 +158,40 @@ sample_source(const render_ctx *c, const rt_source *s, vec3 x, double u1,
 
 static void hit_point(rt_thread *t, vec3 org, vec3 dir, const rt_hit *h,
 	shade_pt *sp);
+static void source_colour(rt_thread *t, const rt_source *s, vec3 x, vec3 l,
+	double tmax, double col[3]);
+static int mix_share(rt_thread *t, const rt_mat *m, const shade_pt *sp,
+	double *k);
+
+/* A shadow ray meeting a mixfunc of materials: each side's share of what
+ * passes it (all of it for a side that leads to no material, glass's and
+ * smooth trans's transmission, nothing for the rest). */
+static int
+shadow_mix(rt_thread *t, const rt_mat *m, const shade_pt *sp, double tc[3])
+{
+	const render_ctx *c = t->c;
+	double k, tr[3];
+	int i, j;
+
+	tc[0] = tc[1] = tc[2] = 0;
+	if (!mix_share(t, m, sp, &k))
+		return 0;
+	for (i = 0; i < 2; i++) {
+		double share = i == 0 ? k : 1 - k;
+		int mat = scene_chain_material(c->s, m->side[i]);
+		const rt_mat *sm = mat >= 0 ? &c->mats[mat] : NULL;
+
+		if (share <= RT_FTINY)
+			continue;
+		tr[0] = tr[1] = tr[2] = 1;
+		if (sm != NULL && !((sm->kind == RT_GLASS || sm->kind == RT_TRANS) &&
+		    rt_shadow_glass(sm, sp, tr)))
+			continue;
+		for (j = 0; j < 3; j++)
+			tc[j] += share * tr[j];
+	}
+	return tc[0] > RT_FTINY || tc[1] > RT_FTINY || tc[2] > RT_FTINY;
+}
 
 /* BRTDfunc surfaces with transmission pass shadow rays on, scaled by
  * their rtrns.. coefficients, and so do glass and smooth trans (as
@@ -183,6 +217,20 @@ shadow_through(rt_thread *t, const shade_pt *sp, vec3 l, double tmax,
 			return 1;
 		p = &c->prims[h.prim];
 		m = &c->mats[p->mat];
+		if (m->kind == RT_ILLUM && m->alt < 0) {
+			tc[0] = tc[1] = tc[2] = 1;
+			goto passed;    /* another source's illum: not there */
+		}
+		if (m->kind == RT_ILLUM)
+			m = &c->mats[m->alt];
+		if (m->kind == RT_MIXFUNC) {
+			shade_pt hp;
+
+			hit_point(t, o, l, &h, &hp);
+			if (!shadow_mix(t, m, &hp, tc))
+				return 0;
+			goto passed;
+		}
 		if (m->kind == RT_GLASS || m->kind == RT_TRANS) {
 			shade_pt hp;
 
@@ -241,6 +289,25 @@ unoccluded(rt_thread *t, const shade_pt *sp, const rt_source *s, vec3 l,
 		spawn_skip(sp), s->prim);
 }
 
+/*
+ * A spotlight emits only within its cone about the aim (seen from x along
+ * l, the emission runs along -l), and a local one as if from a focus flen
+ * behind it: omega shrinks by d^2 / (d + flen)^2 (srcsupp.c, source.c).
+ * 0 outside the cone.
+ */
+static int
+spot_sample(const rt_mat *m, const rt_source *s, vec3 l, double d,
+	double *omega)
+{
+	if (!m->spot)
+		return 1;
+	if (-v3_dot(m->aim, l) < m->spot_cos)
+		return 0;
+	if (s->kind != RT_SRC_DISTANT)
+		*omega *= num_sq(d / (d + m->flen));
+	return 1;
+}
+
 static void
 direct(rt_thread *t, const shade_pt *sp, dir_fn fn, void *ctx, double out[3])
 {
@@ -251,7 +318,6 @@ direct(rt_thread *t, const shade_pt *sp, dir_fn fn, void *ctx, double out[3])
 		return;
 	for (k = 0; k < c->nsrcs; k++) {
 		const rt_source *s = &c->srcs[k];
-		const rt_mat *lm = &c->mats[s->mat];
 		int n = 1, grid = 1;
 
 		if (s->prim == sp->prim)
@@ -268,12 +334,14 @@ direct(rt_thread *t, const shade_pt *sp, dir_fn fn, void *ctx, double out[3])
 		for (i = 0; i < grid; i++)
 			for (j = 0; j < grid; j++) {
 				double coef[3] = { 0, 0, 0 }, omega, tmax, u1, u2, tr[3];
+				double emit[3];
 				vec3 l;
 
 				u1 = (i + rt_rand(&t->rng)) / grid;
 				u2 = (j + rt_rand(&t->rng)) / grid;
 				if (!sample_source(c, s, sp->p, u1, u2, n, &l, &omega,
-					&tmax))
+					&tmax) || !spot_sample(&c->mats[s->mat], s, l, tmax,
+					&omega))
 					continue;
 				fn(t, ctx, l, omega, coef);
 				if (!(coef[0] > 0 || coef[1] > 0 || coef[2] > 0))
@@ -283,7 +351,17 @@ direct(rt_thread *t, const shade_pt *sp, dir_fn fn, void *ctx, double out[3])
 				coef[0] *= tr[0];
 				coef[1] *= tr[1];
 				coef[2] *= tr[2];
-				add_scaled(out, coef, lm->emit, 1);
+				source_colour(t, s, sp->p, l, tmax, emit);
+				emit[0] *= coef[0];
+				emit[1] *= coef[1];
+				emit[2] *= coef[2];
+				/* Radiance drops a contribution that is not
+				 * positive (a pattern may make it so) */
+				if (rt_bright(emit) <= 0)
+					continue;
+				out[0] += emit[0];
+				out[1] += emit[1];
+				out[2] += emit[2];
 			}
 	}
 }
@@ -459,7 +537,8 @@ shade_normal(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 
 	memset(&nd, 0, sizeof nd);
 	nd.sp = sp;
-	memcpy(nd.mcol, m->col, sizeof nd.mcol);
+	for (i = 0; i < 3; i++)
+		nd.mcol[i] = m->col[i] * sp->pcol[i];
 	nd.au2 = nd.av2 = m->alpha2;
 	nd.pure = m->alpha2 <= RT_FTINY;
 	nd.fresnel = nd.pure && rspec >= RT_FRESNEL_MIN_SPEC;
@@ -474,9 +553,9 @@ shade_normal(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 		if (m->kind != RT_METAL)
 			nd.scol[i] = rspec;
 		else if (fest > RT_FTINY)
-			nd.scol[i] = fest + m->col[i] * m->spec * (1 - fest);
+			nd.scol[i] = fest + nd.mcol[i] * m->spec * (1 - fest);
 		else
-			nd.scol[i] = m->col[i] * rspec;
+			nd.scol[i] = nd.mcol[i] * rspec;
 	}
 	rt_frame(sp->n, &nd.u, &nd.v);
 	shade_lobe(t, &nd, sp, pdot, depth, weight, crtype, abdepth, out);
@@ -502,7 +581,8 @@ shade_aniso(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 
 	memset(&nd, 0, sizeof nd);
 	nd.sp = sp;
-	memcpy(nd.mcol, m->col, sizeof nd.mcol);
+	for (i = 0; i < 3; i++)
+		nd.mcol[i] = m->col[i] * sp->pcol[i];
 	nd.au2 = m->au * m->au;
 	nd.av2 = m->av * m->av;
 	nd.pure = 0;
@@ -511,7 +591,7 @@ shade_aniso(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 	nd.rdiff = 1 - m->spec;
 	nd.refl = m->spec > RT_FTINY;
 	for (i = 0; i < 3; i++)
-		nd.scol[i] = m->kind == RT_METAL2 ? m->col[i] * m->spec : m->spec;
+		nd.scol[i] = m->kind == RT_METAL2 ? nd.mcol[i] * m->spec : m->spec;
 	/* the ray as plasfunc sees it: the surface turned toward the ray */
 	fr.d = sp->d;
 	fr.p = sp->p;
@@ -520,7 +600,7 @@ shade_aniso(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 	fr.rdot = fabs(sp->rod);
 	fr.np = sp->n;
 	fr.rdotp = sp->pdot;
-	memcpy(fr.col, m->col, sizeof fr.col);
+	memcpy(fr.col, nd.mcol, sizeof fr.col);
 	if (rt_func_vector(t, m, &fr, &u) != 0)
 		t->st.func_errors++;
 	nd.v = v3_cross(sp->n, u);
@@ -540,6 +620,7 @@ typedef struct func_dat {
 	const rt_mat *m;
 	const shade_pt *sp;
 	vec3 n;                 /* normal facing the ray */
+	double mcol[3];         /* colour times the patterns' */
 	double rdiff[3];        /* diffuse reflectance of the side hit */
 	double tdiff[3];        /* BRTDfunc diffuse transmittance */
 	double rspec;           /* plasfunc, metfunc specularity */
@@ -570,7 +651,7 @@ dir_func(rt_thread *t, void *ctx, vec3 l, double omega, double coef[3])
 		return;
 	dt = fabs(ldot) * omega * (brtd ? 1 : fd->rspec);
 	for (i = 0; i < 3; i++)
-		coef[i] += f[i] * dt * (m->kind == RT_METFUNC ? m->col[i] : 1);
+		coef[i] += f[i] * dt * (m->kind == RT_METFUNC ? fd->mcol[i] : 1);
 }
 
 static void
@@ -599,18 +680,20 @@ shade_func(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 		const double *a = m->def->real;
 		int front = sp->rod > 0;
 
+		/* the patterns colour the diffuse parts and are CrP.. */
 		for (i = 0; i < 3; i++) {
-			fd.rdiff[i] = front ? a[i] : a[3 + i];
-			fd.tdiff[i] = a[6 + i];
-			fr.col[i] = 1;
+			fd.rdiff[i] = (front ? a[i] : a[3 + i]) * sp->pcol[i];
+			fd.tdiff[i] = a[6 + i] * sp->pcol[i];
+			fr.col[i] = fd.mcol[i] = sp->pcol[i];
 		}
 		fd.rspec = 1;
 	} else {
 		fd.rspec = m->spec;
 		for (i = 0; i < 3; i++) {
-			fd.rdiff[i] = m->col[i] * (1 - m->spec);
+			fd.mcol[i] = m->col[i] * sp->pcol[i];
+			fd.rdiff[i] = fd.mcol[i] * (1 - m->spec);
 			fd.tdiff[i] = 0;
-			fr.col[i] = m->col[i];
+			fr.col[i] = fd.mcol[i];
 		}
 	}
 	if (rt_func_set_ray(t, m, 0, &fr) != 0) {
@@ -620,7 +703,7 @@ shade_func(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
 	if (!brtd) {
 		direct(t, sp, dir_func, &fd, out);
 		/* the specular part counts as diffuse for interreflection */
-		ambient(t, sp, sp->n, m->col, depth, weight, crtype, abdepth, out);
+		ambient(t, sp, sp->n, fd.mcol, depth, weight, crtype, abdepth, out);
 		return;
 	}
 	/* everything that needs this ray's variables comes before the child
@@ -678,8 +761,19 @@ source_hidden(const rt_mat *m, int crtype, double dist)
 		dist > m->maxrad);
 }
 
+/* A distant illum seen by a ray that escapes: its alternate material's
+ * emission when that is a light or glow, else nothing (it passes on). */
 static void
-escape(rt_thread *t, vec3 dir, int crtype, double out[3])
+illum_escape(const rt_thread *t, const rt_mat *m, double out[3])
+{
+	const rt_mat *a = m->alt >= 0 ? &t->c->mats[m->alt] : NULL;
+
+	if (a != NULL && (a->kind == RT_LIGHT || a->kind == RT_GLOW))
+		memcpy(out, a->emit, 3 * sizeof *out);
+}
+
+static void
+escape(rt_thread *t, vec3 org, vec3 dir, int crtype, double out[3])
 {
 	const render_ctx *c = t->c;
 	int i;
@@ -689,57 +783,111 @@ escape(rt_thread *t, vec3 dir, int crtype, double out[3])
 		const rt_mat *m = &c->mats[s->mat];
 
 		if (v3_dot(dir, s->dir) >= s->cos_half) {
-			if (!source_hidden(m, crtype, HUGE_VAL))
-				memcpy(out, m->emit, 3 * sizeof *out);
+			if (m->kind == RT_ILLUM)
+				illum_escape(t, m, out);
+			else if (!source_hidden(m, crtype, HUGE_VAL))
+				source_colour(t, s, org, dir, HUGE_VAL, out);
 			return;
 		}
 	}
+}
+
+/* What the textures and patterns of a chain have done so far. */
+typedef struct tex_state {
+	vec3 pert;              /* sum of the perturbations */
+	vec3 pn;                /* the normal perturbed so far (NxP) */
+	double pcol[3];         /* product of the patterns' colours */
+} tex_state;
+
+static void
+tex_state_from(const shade_pt *sp, tex_state *ts)
+{
+	vec3 sum = v3_add(sp->ng, sp->pert);
+
+	ts->pert = sp->pert;
+	ts->pn = v3_normalize(&sum) == 0 ? sum : sp->ng;
+	memcpy(ts->pcol, sp->pcol, sizeof ts->pcol);
 }
 
 /*
  * Textures (texfunc) perturb the shading normal, as Radiance does: those
  * between the surface and its material first, then those modifying the
  * material; each sees the normal perturbed so far (NxP), and their sum is
- * added to the surface normal.  A perturbed normal that would turn the
- * surface's side toward the ray around is mirrored across the plane
- * normal to the ray.  The geometric normal (sp->ng, sp->rod) stays.
+ * added to the surface normal.  Patterns multiply the pattern colour; a
+ * mixfunc of textures and patterns runs both sides' chains from here and
+ * mixes their perturbations and colours by its coefficient (raytrace.c's
+ * raymixture).  The chain runs from modifier m while it holds textures.
  */
 static void
-apply_textures(rt_thread *t, const rt_prim *p, shade_pt *sp)
+run_chain(rt_thread *t, const shade_pt *sp, int m, tex_state *ts)
 {
 	const render_ctx *c = t->c;
-	const scene *s = c->s;
-	vec3 pert = v3(0, 0, 0), pn = sp->ng;
-	double newdot;
-	int pass, m;
 
-	for (pass = 0; pass < 2; pass++) {
-		m = pass == 0 ? s->surf[p->surf].modifier : s->mat[p->mat].modifier;
-		for (; m >= 0 && c->mats[m].kind == RT_TEXFUNC;
-		    m = s->mat[m].modifier) {
-			rt_func_ray r;
-			vec3 dp, sum;
+	for (; m >= 0 && rt_is_texture(c->mats[m].kind);
+	    m = c->s->mat[m].modifier) {
+		const rt_mat *mm = &c->mats[m];
+		rt_func_ray r;
+		vec3 dp, sum;
 
-			memset(&r, 0, sizeof r);
-			r.d = sp->d;
-			r.p = sp->p;
-			r.n = sp->ng;
-			r.rdot = sp->rod;
-			r.np = pn;
-			r.rdotp = -v3_dot(sp->d, pn);
-			r.col[0] = r.col[1] = r.col[2] = 1;
-			r.t = sp->t;
-			if (rt_func_vector(t, &c->mats[m], &r, &dp) != 0) {
-				t->st.func_errors++;    /* no perturbation */
+		memset(&r, 0, sizeof r);
+		r.d = sp->d;
+		r.p = sp->p;
+		r.n = sp->ng;
+		r.rdot = sp->rod;
+		r.np = ts->pn;
+		r.rdotp = -v3_dot(sp->d, ts->pn);
+		r.col[0] = r.col[1] = r.col[2] = 1;
+		r.t = sp->t;
+		if (mm->kind == RT_MIXTEX) {
+			double v[3], k;
+			tex_state side[2];
+			int i;
+
+			if (rt_func_values(t, mm, &r, v) != 0) {
+				t->st.func_errors++;    /* no change */
 				continue;
 			}
-			pert = v3_add(pert, dp);
-			sum = v3_add(sp->ng, pert);
-			pn = v3_normalize(&sum) == 0 ? sum : sp->ng;
+			k = num_clamp(v[0], 0, 1);
+			side[0] = side[1] = *ts;
+			if (k > RT_FTINY)
+				run_chain(t, sp, mm->side[0], &side[0]);
+			if (k < 1 - RT_FTINY)
+				run_chain(t, sp, mm->side[1], &side[1]);
+			ts->pert = v3_add(v3_scale(side[0].pert, k),
+				v3_scale(side[1].pert, 1 - k));
+			for (i = 0; i < 3; i++)
+				ts->pcol[i] = k * side[0].pcol[i] +
+					(1 - k) * side[1].pcol[i];
+		} else if (mm->kind != RT_TEXFUNC) {
+			if (rt_pattern_apply(t, mm, &r, ts->pcol) != 0)
+				t->st.func_errors++;    /* no change */
+			continue;
+		} else if (rt_func_vector(t, mm, &r, &dp) != 0) {
+			t->st.func_errors++;    /* no perturbation */
+			continue;
+		} else {
+			ts->pert = v3_add(ts->pert, dp);
 		}
+		sum = v3_add(sp->ng, ts->pert);
+		ts->pn = v3_normalize(&sum) == 0 ? sum : sp->ng;
 	}
-	sp->pert = pert;
-	sp->bent = v3_dot(pert, pert) > RT_FTINY * RT_FTINY;
+}
+
+/*
+ * The shading normal from the chains' perturbation: a perturbed normal
+ * that would turn the surface's side toward the ray around is mirrored
+ * across the plane normal to the ray.  The geometric normal (sp->ng,
+ * sp->rod) stays.
+ */
+static void
+finish_textures(shade_pt *sp, const tex_state *ts)
+{
+	vec3 pn = ts->pn;
+	double newdot;
+
+	sp->pert = ts->pert;
+	memcpy(sp->pcol, ts->pcol, sizeof sp->pcol);
+	sp->bent = v3_dot(ts->pert, ts->pert) > RT_FTINY * RT_FTINY;
 	newdot = -v3_dot(sp->d, pn);
 	if ((newdot > 0) != (sp->rod > 0)) {
 		pn = v3_add(pn, v3_scale(sp->d, 2 * newdot));
@@ -754,13 +902,27 @@ apply_textures(rt_thread *t, const rt_prim *p, shade_pt *sp)
 	}
 }
 
-/* The point where a ray from org along dir meets h, textures applied. */
+/* The textures and patterns of surface surf and of its material mat. */
+static void
+apply_textures(rt_thread *t, int surf, int mat, shade_pt *sp)
+{
+	const scene *s = t->c->s;
+	tex_state ts;
+
+	tex_state_from(sp, &ts);
+	run_chain(t, sp, s->surf[surf].modifier, &ts);
+	run_chain(t, sp, s->mat[mat].modifier, &ts);
+	finish_textures(sp, &ts);
+}
+
+/* The point where a ray from org along dir meets h, textures and
+ * patterns applied. */
 static void
 hit_point(rt_thread *t, vec3 org, vec3 dir, const rt_hit *h, shade_pt *sp)
 {
 	const rt_prim *p = &t->c->prims[h->prim];
-	const rt_mat *m = &t->c->mats[p->mat];
 
+	sp->pcol[0] = sp->pcol[1] = sp->pcol[2] = 1;
 	sp->p = v3_add(org, v3_scale(dir, h->t));
 	sp->d = dir;
 	sp->t = h->t;
@@ -777,8 +939,183 @@ hit_point(rt_thread *t, vec3 org, vec3 dir, const rt_hit *h, shade_pt *sp)
 		sp->n = sp->ng;
 		sp->pdot = sp->rod;
 	}
-	if (p->textured && m->kind != RT_LIGHT && m->kind != RT_GLOW)
-		apply_textures(t, p, sp);
+	if (p->textured)
+		apply_textures(t, p->surf, p->mat, sp);
+}
+
+/*
+ * What source s emits toward x along l (tmax away): its colour times its
+ * patterns' at the point the ray meets (a distant source is met 1e10
+ * away, facing the ray, as Radiance places it).
+ */
+static void
+source_colour(rt_thread *t, const rt_source *s, vec3 x, vec3 l, double tmax,
+	double col[3])
+{
+	const rt_mat *m = &t->c->mats[s->mat];
+	shade_pt sp;
+	int i;
+
+	memcpy(col, m->emit, 3 * sizeof *col);
+	if (!s->patterned)
+		return;
+	if (s->prim >= 0) {
+		rt_hit h;
+
+		h.t = tmax;
+		h.prim = s->prim;
+		hit_point(t, x, l, &h, &sp);
+	} else {
+		memset(&sp, 0, sizeof sp);
+		sp.t = 1e10;
+		sp.p = v3_add(x, v3_scale(l, sp.t));
+		sp.d = l;
+		sp.ng = sp.n = v3_scale(l, -1);
+		sp.rod = sp.pdot = 1;
+		sp.prim = -1;
+		sp.pcol[0] = sp.pcol[1] = sp.pcol[2] = 1;
+		apply_textures(t, s->surf, s->mat, &sp);
+	}
+	for (i = 0; i < 3; i++)
+		col[i] *= sp.pcol[i];
+}
+
+static void shade_mix(rt_thread *t, const rt_mat *m, const shade_pt *sp,
+	int depth, double weight, int crtype, int abdepth, double out[3]);
+
+/* Shade sp, textures and patterns applied, with material m. */
+static void
+shade_material(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
+	double weight, int crtype, int abdepth, double out[3])
+{
+	const render_ctx *c = t->c;
+
+	switch (m->kind) {
+	case RT_ILLUM:
+		if (sp->rod >= 0 && source_hidden(m, crtype, sp->t))
+			return;         /* counted in the direct term */
+		if (m->alt < 0) {
+			/* a void alternate: the ray passes on, as if the
+			 * surface were not there (always, as Radiance does) */
+			rt_trace(t, sp->p, sp->d, depth, weight, crtype, abdepth,
+				spawn_skip(sp), out);
+			return;
+		}
+		/* defined before it: this ends */
+		shade_material(t, &c->mats[m->alt], sp, depth, weight, crtype,
+			abdepth, out);
+		return;
+	case RT_MIXFUNC:
+		shade_mix(t, m, sp, depth, weight, crtype, abdepth, out);
+		return;
+	case RT_LIGHT:
+	case RT_GLOW:
+		if (sp->rod < 0 || source_hidden(m, crtype, sp->t))
+			return;         /* behind, or counted in the direct term */
+		if (m->spot && -v3_dot(m->aim, sp->d) < m->spot_cos)
+			return;         /* outside a spotlight's cone */
+		add_scaled(out, m->emit, sp->pcol, 1);
+		return;
+	case RT_MIRROR: {
+		double col[3] = { m->col[0] * sp->pcol[0], m->col[1] * sp->pcol[1],
+			m->col[2] * sp->pcol[2] }, w = weight * rt_bright(col), rgb[3];
+		vec3 r;
+
+		if (sp->rod < 0 || !child_ok(c, depth, w))
+			return;         /* the back of a mirror is black */
+		r = mirror_dir(sp, sp->pdot);
+		t->st.specular++;
+		rt_trace(t, sp->p, r, depth + 1, w, crtype, abdepth,
+			spawn_skip(sp), rgb);
+		add_scaled(out, col, rgb, 1);
+		return;
+	}
+	case RT_PLASTIC:
+	case RT_METAL:
+		shade_normal(t, m, sp, depth, weight, crtype, abdepth, out);
+		return;
+	case RT_PLASTIC2:
+	case RT_METAL2:
+		shade_aniso(t, m, sp, depth, weight, crtype, abdepth, out);
+		return;
+	case RT_GLASS:
+		rt_shade_glass(t, m, sp, depth, weight, crtype, abdepth, out);
+		return;
+	case RT_TRANS:
+		rt_shade_trans(t, m, sp, depth, weight, crtype, abdepth, out);
+		return;
+	default:
+		shade_func(t, m, sp, depth, weight, crtype, abdepth, out);
+		return;
+	}
+}
+
+/* The foreground's share of mixfunc m at sp, clamped to [0, 1]; 0 on a
+ * function failure. */
+static int
+mix_share(rt_thread *t, const rt_mat *m, const shade_pt *sp, double *k)
+{
+	rt_func_ray r;
+	double v[3];
+
+	memset(&r, 0, sizeof r);
+	r.d = sp->d;
+	r.p = sp->p;
+	r.n = sp->ng;
+	r.rdot = sp->rod;
+	r.np = sp->rod < 0 ? v3_scale(sp->n, -1) : sp->n;
+	r.rdotp = -v3_dot(sp->d, r.np);
+	r.col[0] = r.col[1] = r.col[2] = 1;
+	r.t = sp->t;
+	if (rt_func_values(t, m, &r, v) != 0) {
+		t->st.func_errors++;
+		return 0;
+	}
+	*k = num_clamp(v[0], 0, 1);
+	return 1;
+}
+
+/*
+ * A mixfunc of materials (mx_func.c, raymixture): each side with a share
+ * k (the coefficient clamped to [0, 1]) or 1 - k above FTINY shades a copy
+ * of the point after its own chain of textures and patterns, and the
+ * results add weighted; a side that leads to no material lets its share
+ * of the ray pass on.
+ */
+static void
+shade_mix(rt_thread *t, const rt_mat *m, const shade_pt *sp, int depth,
+	double weight, int crtype, int abdepth, double out[3])
+{
+	const render_ctx *c = t->c;
+	double k;
+	int i;
+
+	if (!mix_share(t, m, sp, &k))
+		return;                 /* a compute error: nothing */
+	for (i = 0; i < 2; i++) {
+		double share = i == 0 ? k : 1 - k, rgb[3] = { 0, 0, 0 };
+		int side = m->side[i], mat = scene_chain_material(c->s, side);
+		shade_pt sp2 = *sp;
+
+		if (share <= RT_FTINY)
+			continue;
+		if (mat < 0) {
+			rt_trace(t, sp->p, sp->d, depth, weight * share, crtype,
+				abdepth, spawn_skip(sp), rgb);
+		} else {
+			tex_state ts;
+
+			tex_state_from(sp, &ts);
+			run_chain(t, sp, side, &ts);
+			run_chain(t, sp, c->s->mat[mat].modifier, &ts);
+			finish_textures(&sp2, &ts);
+			shade_material(t, &c->mats[mat], &sp2, depth, weight * share,
+				crtype, abdepth, rgb);
+		}
+		out[0] += share * rgb[0];
+		out[1] += share * rgb[1];
+		out[2] += share * rgb[2];
+	}
 }
 
 void
@@ -805,51 +1142,14 @@ rt_trace_dist(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,
 	*dist = HUGE_VAL;
 	if (!rt_bvh_closest(&c->bvh, c->prims, c->pv, org, dir, c->eps,
 		HUGE_VAL, skip, &h)) {
-		escape(t, dir, crtype, out);
+		escape(t, org, dir, crtype, out);
 		return;
 	}
 	*dist = h.t;
 	p = &c->prims[h.prim];
 	m = &c->mats[p->mat];
 	hit_point(t, org, dir, &h, &sp);
-	switch (m->kind) {
-	case RT_LIGHT:
-	case RT_GLOW:
-		if (sp.rod < 0 || source_hidden(m, crtype, h.t))
-			return;         /* behind, or counted in the direct term */
-		memcpy(out, m->emit, 3 * sizeof *out);
-		return;
-	case RT_MIRROR: {
-		double w = weight * rt_bright(m->col), rgb[3];
-		vec3 r;
-
-		if (sp.rod < 0 || !child_ok(c, depth, w))
-			return;         /* the back of a mirror is black */
-		r = mirror_dir(&sp, sp.pdot);
-		t->st.specular++;
-		rt_trace(t, sp.p, r, depth + 1, w, crtype, abdepth,
-			spawn_skip(&sp), rgb);
-		add_scaled(out, m->col, rgb, 1);
-		return;
-	}
-	case RT_PLASTIC:
-	case RT_METAL:
-		shade_normal(t, m, &sp, depth, weight, crtype, abdepth, out);
-		return;
-	case RT_PLASTIC2:
-	case RT_METAL2:
-		shade_aniso(t, m, &sp, depth, weight, crtype, abdepth, out);
-		return;
-	case RT_GLASS:
-		rt_shade_glass(t, m, &sp, depth, weight, crtype, abdepth, out);
-		return;
-	case RT_TRANS:
-		rt_shade_trans(t, m, &sp, depth, weight, crtype, abdepth, out);
-		return;
-	default:
-		shade_func(t, m, &sp, depth, weight, crtype, abdepth, out);
-		return;
-	}
+	shade_material(t, m, &sp, depth, weight, crtype, abdepth, out);
 }
 
 /* ---- for the material files (render_shade.h) ------------------------- */

@@ -16,6 +16,7 @@ typedef struct shade_pt {
 	vec3 ng;                /* surface normal as the scene defines it */
 	vec3 n;                 /* normal turned toward the ray */
 	vec3 pert;              /* sum of the textures' perturbations */
+	double pcol[3];         /* product of the patterns' colours */
 	double rod;             /* -d . ng: negative for a back hit */
 	double pdot;            /* -d . n >= 0 */
 	double t;               /* ray length */

@@ -20,8 +20,21 @@
  *	           plastic2 metal2 (4+ strings: ux uy uz funcfile [transform],
  *	           6 reals, both roughnesses above 1e-6),
  *	           glass (3 reals, or 4 with a refractive index >= 1),
- *	           trans (7 reals, the last two in [0, 1])
+ *	           trans (7 reals, the last two in [0, 1]),
+ *	           spotlight (7 reals: colour, cone angle in (0, 360]
+ *	           degrees, a non-zero aim vector),
+ *	           illum (0 or 1 string: a modifier defined before it, or
+ *	           void, whose chain ends in a material or void; 3 reals)
  *	textures   texfunc (4+ strings, any reals): a normal perturbation
+ *	patterns   colorfunc (4+ strings), brightfunc (2+ strings), any
+ *	           reals: a colour factor; brightdata (4+ strings),
+ *	           colordata (8+), colorpict (7+): a colour factor from data
+ *	           files or a picture
+ *	mixtures   mixfunc (4+ strings: foreground, background, each void or
+ *	           a modifier defined before it, the coefficient, the
+ *	           function file, transform; any reals): a material
+ *	           (SCENE_MIXFUNC, with no modifier of its own) when either
+ *	           side leads to a material, else a texture (SCENE_MIXTEX)
  *	surfaces   sphere bubble (4), polygon (3n, n >= 3), cone cup (8),
  *	           cylinder tube (7), ring (8), source (4)
  *
@@ -52,9 +65,12 @@ typedef enum scene_kind {
 	/* materials */
 	SCENE_PLASTIC, SCENE_METAL, SCENE_MIRROR, SCENE_LIGHT, SCENE_GLOW,
 	SCENE_PLASFUNC, SCENE_METFUNC, SCENE_BRTDFUNC, SCENE_PLASTIC2,
-	SCENE_METAL2, SCENE_GLASS, SCENE_TRANS,
-	/* textures (in the modifiers' list) */
-	SCENE_TEXFUNC,
+	SCENE_METAL2, SCENE_GLASS, SCENE_TRANS, SCENE_SPOTLIGHT, SCENE_ILLUM,
+	SCENE_MIXFUNC,          /* a mixture of materials */
+	/* textures and patterns (in the modifiers' list) */
+	SCENE_TEXFUNC, SCENE_COLORFUNC, SCENE_BRIGHTFUNC, SCENE_BRIGHTDATA,
+	SCENE_COLORDATA, SCENE_COLORPICT,
+	SCENE_MIXTEX,           /* mixfunc of textures and patterns */
 	/* surfaces */
 	SCENE_SPHERE, SCENE_BUBBLE, SCENE_POLYGON, SCENE_CONE, SCENE_CUP,
 	SCENE_CYLINDER, SCENE_TUBE, SCENE_RING, SCENE_SOURCE,
@@ -118,7 +134,9 @@ int scene_read_text(scene *s, const char *text, size_t len,
 
 /* Type name as written in scene files ("plastic"). */
 const char *scene_kind_name(scene_kind k);
-/* A modifier: a material or a texture (kept in the scene's mat list). */
+/* A modifier: a material or a texture (kept in the scene's mat list);
+ * "texture" covers every modifier that is not a material (texfunc and the
+ * patterns). */
 int scene_kind_is_material(scene_kind k);
 int scene_kind_is_texture(scene_kind k);
 

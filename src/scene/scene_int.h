@@ -66,7 +66,9 @@ const scene_kind_info *scene_kind_find(const scene_word *w);
 /* 1 when a word names a Radiance type this reader does not render. */
 int scene_kind_unsupported(const scene_word *w);
 /* Geometry and argument sanity beyond the counts. */
-int scene_check_prim(scene_reader *r, const scene_prim *p, long line);
+/* Geometry and argument sanity beyond the counts; it sets the kind of a
+ * mixfunc (SCENE_MIXFUNC or SCENE_MIXTEX). */
+int scene_check_prim(scene_reader *r, scene_prim *p, long line);
 
 /* Input (scene.c, scene_cmd.c) */
 

@@ -9,6 +9,9 @@
 
 #include "base/num.h"
 
+/* Radiance's FTINY: a smaller cone angle is "zero angle". */
+#define SCENE_SPOT_MIN_ANGLE 1e-6
+
 static const scene_kind_info kinds[] = {
 	{ "plastic",  SCENE_PLASTIC,  0, 0, 5, 5 },
 	{ "metal",    SCENE_METAL,    0, 0, 5, 5 },
@@ -22,7 +25,16 @@ static const scene_kind_info kinds[] = {
 	{ "metal2",   SCENE_METAL2,   4, -1, 6, 6 },
 	{ "glass",    SCENE_GLASS,    0, 0, 3, 4 },
 	{ "trans",    SCENE_TRANS,    0, 0, 7, 7 },
+	{ "spotlight", SCENE_SPOTLIGHT, 0, 0, 7, 7 },
+	{ "illum",    SCENE_ILLUM,    0, 1, 3, 3 },
+	{ "mixfunc",  SCENE_MIXFUNC,  4, -1, 0, -1 },
+	{ "mixfunc",  SCENE_MIXTEX,   4, -1, 0, -1 },
 	{ "texfunc",  SCENE_TEXFUNC,  4, -1, 0, -1 },
+	{ "colorfunc", SCENE_COLORFUNC, 4, -1, 0, -1 },
+	{ "brightfunc", SCENE_BRIGHTFUNC, 2, -1, 0, -1 },
+	{ "brightdata", SCENE_BRIGHTDATA, 4, -1, 0, -1 },
+	{ "colordata", SCENE_COLORDATA, 8, -1, 0, -1 },
+	{ "colorpict", SCENE_COLORPICT, 7, -1, 0, -1 },
 	{ "sphere",   SCENE_SPHERE,   0, 0, 4, 4 },
 	{ "bubble",   SCENE_BUBBLE,   0, 0, 4, 4 },
 	{ "polygon",  SCENE_POLYGON,  0, 0, 9, -1 },
@@ -36,12 +48,11 @@ static const scene_kind_info kinds[] = {
 
 /* Radiance types this reader knows of but does not render. */
 static const char *const unsupported[] = {
-	"dielectric", "interface", "trans2", "spotlight",
-	"illum", "mist", "antimatter", "prism1", "prism2", "plasdata",
-	"metdata", "transfunc", "transdata", "BSDF", "aBSDF", "ashik2",
-	"WGMDfunc", "texdata", "colorfunc", "brightfunc", "colordata",
-	"brightdata", "colorpict", "colortext", "brighttext", "mixfunc",
-	"mixdata", "mixpict", "mixtext", "instance", "mesh",
+	"dielectric", "interface", "trans2", "mist", "antimatter", "prism1",
+	"prism2", "plasdata", "metdata", "transfunc", "transdata", "BSDF",
+	"aBSDF", "ashik2", "WGMDfunc", "texdata", "colortext", "brighttext",
+	"mixdata", "mixpict", "mixtext", "instance", "mesh", "specfunc",
+	"specdata", "specpict", "spectrum", "specfile",
 };
 
 const char *
@@ -64,7 +75,7 @@ scene_kind_is_material(scene_kind k)
 int
 scene_kind_is_texture(scene_kind k)
 {
-	return k == SCENE_TEXFUNC;
+	return k >= SCENE_TEXFUNC && k < SCENE_FIRST_SURFACE;
 }
 
 int
@@ -111,14 +122,47 @@ len3(const double *a)
 	return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
 }
 
+/*
+ * A mixfunc mixes materials (and is one) when either side leads to a
+ * material, else it is a texture; each side is void or a modifier defined
+ * before it, and a mixture of materials takes no modifier (Radiance's
+ * "inappropriate modifier").
+ */
+static int
+mix_kind(scene_reader *r, scene_prim *p, long line)
+{
+	int i, mat = 0;
+
+	for (i = 0; i < 2; i++) {
+		int k;
+
+		if (strcmp(p->str[i], "void") == 0)
+			continue;
+		if ((k = scene_find_material(r->s, p->str[i])) < 0)
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"mixfunc '%s': no modifier '%s' defined before it",
+				p->name, p->str[i]);
+		mat |= scene_chain_material(r->s, k) >= 0;
+	}
+	if (!mat)
+		p->kind = SCENE_MIXTEX;
+	else if (p->modifier >= 0)
+		return err_set_at(r->e, ERR_INPUT, r->file, line,
+			"mixfunc '%s' mixes materials, so it takes no modifier "
+			"(void, not '%s')", p->name, r->s->mat[p->modifier].name);
+	return ERR_OK;
+}
+
 /* Geometry and argument sanity beyond the counts. */
 int
-scene_check_prim(scene_reader *r, const scene_prim *p, long line)
+scene_check_prim(scene_reader *r, scene_prim *p, long line)
 {
 	const double *a = p->real;
 	const char *t = scene_kind_name(p->kind), *n = p->name;
 
 	switch (p->kind) {
+	case SCENE_MIXFUNC:
+		return mix_kind(r, p, line);
 	case SCENE_SPHERE:
 	case SCENE_BUBBLE:
 		if (!(a[3] > 0))
@@ -200,6 +244,32 @@ scene_check_prim(scene_reader *r, const scene_prim *p, long line)
 			return err_set_at(r->e, ERR_INPUT, r->file, line,
 				"trans '%s': transmissivity and transmitted "
 				"specularity must be in [0, 1]", n);
+		break;
+	case SCENE_SPOTLIGHT:
+		if (!(a[3] > SCENE_SPOT_MIN_ANGLE && a[3] <= 360))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"spotlight '%s': cone angle must be in (0, 360] "
+				"degrees", n);
+		if (!(len3(a + 4) > 0))
+			return err_set_at(r->e, ERR_INPUT, r->file, line,
+				"spotlight '%s': aim vector is zero", n);
+		break;
+	case SCENE_ILLUM:
+		/* the alternate material, as Radiance finds it: the latest
+		 * modifier of that name before the illum */
+		if (p->nstr == 1 && strcmp(p->str[0], "void") != 0) {
+			int alt = scene_find_material(r->s, p->str[0]);
+
+			if (alt < 0)
+				return err_set_at(r->e, ERR_INPUT, r->file, line,
+					"illum '%s': no modifier '%s' defined before it",
+					n, p->str[0]);
+			if (scene_kind_is_texture(r->s->mat[alt].kind) &&
+			    scene_chain_material(r->s, alt) < 0)
+				return err_set_at(r->e, ERR_INPUT, r->file, line,
+					"illum '%s': '%s' leads to no material", n,
+					p->str[0]);
+		}
 		break;
 	case SCENE_MIRROR:
 		break;

@@ -1009,7 +1009,7 @@ test_setup_errors(void **state)
 		{ "void light l 0 0 3 1 1 1\nl cone c 0 0 8 0 0 0 0 0 1 1 0\n", 2,
 			"cannot be a light source" },
 		{ "void plastic p 0 0 5 1 1 1 0 0\np source s 0 0 4 0 0 1 1\n", 2,
-			"needs a light or glow" },
+			"needs a light, glow or illum" },
 	};
 	size_t i;
 

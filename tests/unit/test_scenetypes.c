@@ -3,7 +3,11 @@
  * forms written from their documented physics: thin glass as the series
  * of reflections between two Fresnel faces (and glass.c's own
  * transmittance-to-transmissivity formula), trans as plastic that lets
- * part through.
+ * part through; patterns as factors of what they modify; spotlights as
+ * lights cut to a cone that fall off from a focus behind them; illum as a
+ * source for the direct term and its alternate material for the rest;
+ * mixfunc as the weighted sum of what its sides give; data files and
+ * pictures interpolated by hand.
  */
 #include "testutil.h"
 
@@ -12,6 +16,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <unistd.h>
+
+#include "image/img.h"
 #include "render/render_int.h"
 #include "scene/scene.h"
 
@@ -401,6 +408,426 @@ test_trans_shadow(void **state)
 	teardown(&f);
 }
 
+/* ---- patterns ------------------------------------------------------------- */
+
+/*
+ * colorfunc multiplies a material's colour: a plastic floor under a sun
+ * reads rho pcol E cos / pi with the pattern's value at the point, in the
+ * pattern's own coordinates when it has a transform (-s 2: P / 2).  A
+ * brightfunc on the sun's light scales its emission by the value for the
+ * shadow ray's direction.
+ */
+static void
+test_colorfunc(void **state)
+{
+	double half = 0.25 * NUM_DEGREE, omega = 2 * NUM_PI * (1 - cos(half));
+	double th = 30 * NUM_DEGREE, lx = sin(th), E, rgb[3];
+	static const struct { double x, y; } pts[] = {
+		{ 0.5, 0.5 }, { 1.5, 0.5 }, { 2.5, 3.5 }, { -1.2, -2.3 },
+	};
+	char text[2048];
+	fixture f;
+	size_t i;
+
+	(void)state;
+	snprintf(text, sizeof text,
+		"void brightfunc sund 2 .4+2*Dx . 0 0\n"
+		"sund light sun 0 0 3 1000 1000 1000\n"
+		"sun source s 0 0 4 %.17g 0 %.17g 0.5\n"
+		"void colorfunc checker 6 "
+		"if(sin(PI*Px)*sin(PI*Py),1,.2) if(sin(PI*Px),1,.5) 1 . -s 2 0 0\n"
+		"checker plastic floorm 0 0 5 .6 .5 .4 0 0\n"
+		"floorm polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n",
+		lx, cos(th));
+	setup(&f, text);
+	E = 1000 * (.4 + 2 * lx) * omega * cos(th);
+	for (i = 0; i < sizeof pts / sizeof pts[0]; i++) {
+		double x = pts[i].x / 2, y = pts[i].y / 2;
+		double pr = sin(NUM_PI * x) * sin(NUM_PI * y) > 0 ? 1 : .2;
+		double pg = sin(NUM_PI * x) > 0 ? 1 : .5;
+
+		ray(&f, v3(pts[i].x, pts[i].y, 3), v3(0, 0, -1), 0, rgb);
+		assert_close(rgb[0], .6 * pr * E / NUM_PI, 0, 1e-12);
+		assert_close(rgb[1], .5 * pg * E / NUM_PI, 0, 1e-12);
+		assert_close(rgb[2], .4 * E / NUM_PI, 0, 1e-12);
+	}
+	teardown(&f);
+}
+
+/*
+ * brightfunc on a glow sky (gensky's way): an escaping ray reads the
+ * glow's radiance times the function of its direction; on a light
+ * polygon the eye reads the emission times the function of the point;
+ * on glass it colours the transmission only.
+ */
+static void
+test_brightfunc(void **state)
+{
+	double rgb[3], T, R;
+	char text[2048];
+	fixture f;
+	int k;
+
+	(void)state;
+	setup(&f,
+		"void brightfunc skyfunc 2 .3+.7*Dz*Dz . 0 0\n"
+		"skyfunc glow skyg 0 0 4 .5 .6 .9 0\n"
+		"skyg source sky 0 0 4 0 0 1 180\n"
+		"void brightfunc panel 2 1+Px*Px . 0 0\n"
+		"panel light lamp 0 0 3 10 20 30\n"
+		"lamp polygon p 0 0 12 -1 -1 5 -1 1 5 1 1 5 1 -1 5\n");
+	for (k = 0; k < 3; k++) {
+		vec3 d = v3(0.3 * k, -0.2, 1);
+		double col[3] = { .5, .6, .9 };
+
+		v3_normalize(&d);
+		ray(&f, v3(3, 0, 0), d, 0, rgb);
+		assert_close(rgb[k], col[k] * (.3 + .7 * d.z * d.z), 0, 1e-12);
+	}
+	ray(&f, v3(0.5, 0, 0), v3(0, 0, 1), 0, rgb);
+	assert_close(rgb[0], 10 * 1.25, 0, 1e-12);
+	assert_close(rgb[2], 30 * 1.25, 0, 1e-12);
+	teardown(&f);
+
+	snprintf(text, sizeof text, "%s"
+		"void colorfunc tint 4 .5 1 Px . 0 0\n"
+		"tint glass pane 0 0 3 .9 .9 .9\n"
+		"pane polygon p 0 0 12 -5 -5 0 5 -5 0 5 5 0 -5 5 0\n",
+		"void glow back 0 0 4 1 1 1 0\n"
+		"back polygon below 0 0 12 -50 -50 -1 50 -50 -1 50 50 -1 -50 50 -1\n"
+		"void glow top 0 0 4 2 2 2 0\n"
+		"top polygon above 0 0 12 -50 -50 3 -50 50 3 50 50 3 50 -50 3\n");
+	setup(&f, text);
+	ray(&f, v3(0.25, 0, 1), v3(0, 0, -1), 0, rgb);
+	sheet(1.52, .9, 1, &T, &R);
+	assert_close(rgb[0], .5 * T + 2 * R, 0, 1e-12);
+	assert_close(rgb[1], T + 2 * R, 0, 1e-12);
+	assert_close(rgb[2], .25 * T + 2 * R, 0, 1e-12);
+	teardown(&f);
+}
+
+/* ---- spotlight ------------------------------------------------------------ */
+
+/*
+ * A tiny spotlight disc of area A and radiance L lights a floor point a
+ * distance d away with E = L A cos_s cos_f / (d + flen)^2 inside its cone (the
+ * aim vector's length flen puts the focus behind it, srcsupp.c) and not
+ * at all outside; the eye sees it only from within the cone.
+ */
+static void
+test_spotlight(void **state)
+{
+	static const double xs[] = { 0, 0.5, 1.0, 1.2, 2 };
+	double L = 5e6, r = 1e-3, A = NUM_PI * r * r, flen = 2, rgb[3];
+	double half = 20 * NUM_DEGREE;
+	fixture f;
+	size_t i;
+
+	(void)state;
+	setup(&f,
+		"void spotlight spot 0 0 7 5e6 5e6 5e6 40 0 0 -2\n"
+		"spot ring lamp 0 0 8 0 0 3 0 0 -1 0 0.001\n"
+		"void spotlight wide 0 0 7 10 10 10 90 1 0 -1\n"
+		"wide polygon panel 0 0 12 5 -1 3 5 1 3 7 1 3 7 -1 3\n"
+		"void plastic grey 0 0 5 .5 .5 .5 0 0\n"
+		"grey polygon floor 0 0 12 -4 -4 0 4 -4 0 4 4 0 -4 4 0\n");
+	for (i = 0; i < sizeof xs / sizeof xs[0]; i++) {
+		double d = sqrt(xs[i] * xs[i] + 9), c = 3 / d;
+		double E = atan(xs[i] / 3) < half ?
+			L * A * c * c / num_sq(d + flen) : 0;
+
+		ray(&f, v3(xs[i], 0, 1), v3(0, 0, -1), 0, rgb);
+		assert_close(rgb[0], .5 * E / NUM_PI, 1e-15, 1e-5);
+	}
+	/* the panel aims 45 degrees off the vertical toward +x with a cone
+	 * of 90 degrees: seen from below it shows within the cone (its
+	 * light runs toward +x) and is black straight up */
+	ray(&f, v3(6, 0, 2), v3(-0.5, 0, 1), 0, rgb);
+	assert_close(rgb[1], 10, 0, 1e-12);
+	ray(&f, v3(6, 0, 2), v3(0, 0, 1), 0, rgb);
+	assert_close(rgb[1], 0, 1e-15, 0);
+	teardown(&f);
+	refused("void spotlight s 0 0 7 1 1 1 0 0 0 -1\n", 1, "cone angle");
+	refused("void spotlight s 0 0 7 1 1 1 30 0 0 0\n", 1, "aim vector");
+}
+
+/* ---- illum ---------------------------------------------------------------- */
+
+/*
+ * An illum is a light source for the direct term only: a tiny window of
+ * area A and radiance L straight above a floor point at height h lights
+ * it with E = L A / h^2; every other ray meets its alternate material, or
+ * passes on when that is void (the eye sees the glow behind it).  Shadow
+ * rays toward other sources pass a void illum.
+ */
+static void
+test_illum(void **state)
+{
+	double A = 1e-4, L = 1e4, h = 2, rgb[3], T, R;
+	double half = 0.25 * NUM_DEGREE, omega = 2 * NUM_PI * (1 - cos(half));
+	fixture f;
+
+	(void)state;
+	setup(&f,
+		"void glow back 0 0 4 3 3 3 0\n"
+		"back polygon above 0 0 12 -50 -50 5 -50 50 5 50 50 5 50 -50 5\n"
+		"void illum win 0 0 3 1e4 1e4 1e4\n"
+		"win polygon w 0 0 12 -.005 -.005 2 -.005 .005 2 .005 .005 2 "
+		".005 -.005 2\n"
+		"void glass clear 0 0 3 .9 .9 .9\n"
+		"void illum win2 1 clear 0 3 1e4 1e4 1e4\n"
+		"win2 polygon w2 0 0 12 2.995 -.005 2 2.995 .005 2 3.005 .005 2 "
+		"3.005 -.005 2\n"
+		"void plastic grey 0 0 5 .5 .5 .5 0 0\n"
+		"grey polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n");
+	/* the floor under the windows: both light it (the other one at a
+	 * slant, 3 away: E = L A cos^2 / d^2 with cos = h / d) */
+	ray(&f, v3(0, 0, 1), v3(0, 0, -1), 0, rgb);
+	assert_close(rgb[0], .5 / NUM_PI * (L * A / (h * h) +
+		L * A * (h * h / 13) / 13), 0, 1e-4);
+	/* the eye sees through the void one, and the glow through the glass
+	 * one, with the floor in its mirror */
+	ray(&f, v3(0, 0, 1), v3(0, 0, 1), 0, rgb);
+	assert_close(rgb[0], 3, 0, 1e-12);
+	sheet(1.52, .9, 1, &T, &R);
+	{
+		double fl[3];
+
+		ray(&f, v3(3, 0, 1), v3(0, 0, -1), 0, fl);
+		ray(&f, v3(3, 0, 1), v3(0, 0, 1), 0, rgb);
+		assert_close(rgb[0], 3 * T + R * fl[0], 0, 1e-9);
+	}
+	teardown(&f);
+	/* a sun's shadow rays pass a void illum and meet a glass one (dark
+	 * illums, so that only the sun lights the floor) */
+	setup(&f,
+		"void light sun 0 0 3 1000 1000 1000\n"
+		"sun source s 0 0 4 0 0 1 0.5\n"
+		"void illum win 0 0 3 0 0 0\n"
+		"win polygon w 0 0 12 -1 -1 1 -1 1 1 1 1 1 1 -1 1\n"
+		"void glass clear 0 0 3 .9 .9 .9\n"
+		"void illum win2 1 clear 0 3 0 0 0\n"
+		"win2 polygon w2 0 0 12 2 -1 1 2 1 1 4 1 1 4 -1 1\n"
+		"void plastic grey 0 0 5 .5 .5 .5 0 0\n"
+		"grey polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n");
+	ray(&f, v3(0, 0, .5), v3(0, 0.01, -1), 0, rgb);
+	assert_close(rgb[0], .5 / NUM_PI * 1000 * omega, 0, 1e-9);
+	ray(&f, v3(3, 0, .5), v3(0, 0.01, -1), 0, rgb);
+	assert_close(rgb[0], .5 / NUM_PI * 1000 * omega * T, 0, 1e-9);
+	teardown(&f);
+	refused("void illum i 1 nothing 0 3 1 1 1\n", 1, "no modifier 'nothing'");
+}
+
+/* ---- mixfunc -------------------------------------------------------------- */
+
+/*
+ * A mixfunc of two plastics reads k L_fore + (1 - k) L_back with the
+ * coefficient clamped to [0, 1] (each Lambertian under the sun: rho E /
+ * pi); of two patterns, the material with the mixed pattern colour; with
+ * a void side, that share of a shadow ray passes it.
+ */
+static void
+test_mixfunc(void **state)
+{
+	double half = 0.25 * NUM_DEGREE, omega = 2 * NUM_PI * (1 - cos(half));
+	double E = 1000 * omega, rgb[3];
+	static const double xs[] = { -0.5, 0.25, 0.6, 1.5 };
+	fixture f;
+	size_t i;
+
+	(void)state;
+	setup(&f,
+		"void light sun 0 0 3 1000 1000 1000\n"
+		"sun source s 0 0 4 0 0 1 0.5\n"
+		"void plastic red 0 0 5 .7 .1 .1 0 0\n"
+		"void plastic blue 0 0 5 .1 .2 .8 0 0\n"
+		"void mixfunc ramp 4 red blue Px . 0 0\n"
+		"ramp polygon floor 0 0 12 -3 -3 0 3 -3 0 3 3 0 -3 3 0\n"
+		"void colorfunc c1 4 1 .5 .25 . 0 0\n"
+		"void colorfunc c2 4 .2 1 1 . 0 0\n"
+		"void mixfunc pmix 4 c1 c2 .3 . 0 0\n"
+		"pmix plastic grey 0 0 5 .6 .6 .6 0 0\n"
+		"grey polygon floor2 0 0 12 5 -3 0 9 -3 0 9 3 0 5 3 0\n"
+		"void mixfunc holes 4 void red .4 . 0 0\n"
+		"holes polygon roof 0 0 12 5 -1 1 7 -1 1 7 1 1 5 1 1\n");
+	for (i = 0; i < sizeof xs / sizeof xs[0]; i++) {
+		double k = xs[i] < 0 ? 0 : xs[i] > 1 ? 1 : xs[i];
+
+		ray(&f, v3(xs[i], 0, 3), v3(0, 0.001, -1), 0, rgb);
+		assert_close(rgb[0], (k * .7 + (1 - k) * .1) * E / NUM_PI, 0, 1e-9);
+		assert_close(rgb[2], (k * .1 + (1 - k) * .8) * E / NUM_PI, 0, 1e-9);
+	}
+	/* the pattern mixture, in the open and under the holed roof */
+	ray(&f, v3(8, 0, 3), v3(0, 0.001, -1), 0, rgb);
+	assert_close(rgb[1], .6 * (.3 * .5 + .7 * 1) * E / NUM_PI, 0, 1e-9);
+	ray(&f, v3(6, 0, .5), v3(0, 0.001, -1), 0, rgb);
+	assert_close(rgb[0], .6 * (.3 + .7 * .2) * E / NUM_PI * .4, 0, 1e-9);
+	teardown(&f);
+	refused("void mixfunc m 4 a void .5 .\n0\n0\n", 1, "no modifier 'a'");
+	refused("void texfunc t 4 0 0 0 . 0 0\nvoid plastic p 0 0 5 1 1 1 0 0\n"
+		"t mixfunc m 4 p void .5 . 0 0\n", 3, "takes no modifier");
+}
+
+/* ---- data patterns ---------------------------------------------------------- */
+
+static char data_dir[64];
+
+static void
+write_file(const char *name, const char *text)
+{
+	char path[128];
+	FILE *fp;
+
+	snprintf(path, sizeof path, "%s/%s", data_dir, name);
+	fp = fopen(path, "w");
+	assert_non_null(fp);
+	fputs(text, fp);
+	fclose(fp);
+}
+
+static void
+remove_file(const char *name)
+{
+	char path[128];
+
+	snprintf(path, sizeof path, "%s/%s", data_dir, name);
+	unlink(path);
+}
+
+/* Lambertian floor under a 0.5 degree sun at 45 degrees from the zenith:
+ * rho E / pi with E = L omega cos. */
+static double
+floor_value(double rho)
+{
+	double half = 0.25 * NUM_DEGREE, omega = 2 * NUM_PI * (1 - cos(half));
+
+	return rho / NUM_PI * 1000 * omega * cos(45 * NUM_DEGREE);
+}
+
+/*
+ * brightdata: the sun's light through a 1-D table over the angle from
+ * the zenith (0, 30, 60, 90 degrees: 1 .8 .4 .1), at 45 degrees the mean
+ * of .8 and .4; colordata: a floor's colour from a 2-D table with listed
+ * points along y, interpolated bilinearly by hand, and beyond the table
+ * extrapolated one interval, then tapering as 1 / distance (data.c):
+ * at x = 7 (grid index 3.5 of 0..2, the last interval i = 1),
+ * c0 = 1 / (i - 1 - 3.5), c1 = -2 c0.
+ */
+static void
+test_data_patterns(void **state)
+{
+	static const double v[3][4] = {
+		{ 1, .5, .8, .2 }, { .3, .9, .1, .6 }, { .7, .7, .7, .1 },
+	};
+	double rgb[3], E = floor_value(1), b = .6;
+	char text[2048];
+	render_opts o;
+	fixture f;
+
+	(void)state;
+	strcpy(data_dir, "/tmp/test_scenetypesXXXXXX");
+	assert_non_null(mkdtemp(data_dir));
+	write_file("p.cal", "one(v) = v;\nrr(r, g, b) = r;\ngg(g) = 2*g;\n"
+		"bb(r, g, b) = b;\nang = acos(Dz)*180/PI;\n");
+	write_file("lamp.dat", "# from the zenith\n1\n0 90 4\n1 .8 .4 .1\n");
+	write_file("tint.dat", "2\n0 4 3\n0 0 4 -1 1 2.5 4\n"
+		"1 .5 .8 .2\n.3 .9 .1 .6\n.7 .7 .7 .1\n");
+	write_file("bad.dat", "2\n0 4 3\n0 0 4 -1 1 2.5 4\n1 .5\n");
+	render_opts_default(&o);
+	o.raypath = data_dir;
+	snprintf(text, sizeof text,
+		"void brightdata lampd 4 one lamp.dat p.cal ang 0 0\n"
+		"lampd light sun 0 0 3 1000 1000 1000\n"
+		"sun source s 0 0 4 %.17g 0 %.17g 0.5\n"
+		"void colordata tint 9 rr gg bb tint.dat tint.dat tint.dat p.cal "
+		"Px Py 0 0\n"
+		"tint plastic floorm 0 0 5 1 1 1 0 0\n"
+		"floorm polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n",
+		sin(45 * NUM_DEGREE), cos(45 * NUM_DEGREE));
+	setup_opts(&f, text, &o);
+	{
+		/* x = 1 (grid index 0.5), y = 1.75 (halfway 1 .. 2.5) */
+		double tx = 0.5, ty = 0.5, want = 0;
+		int i, j;
+
+		for (i = 0; i < 2; i++)
+			for (j = 1; j < 3; j++)
+				want += (i ? tx : 1 - tx) * (j == 2 ? ty : 1 - ty) * v[i][j];
+		ray(&f, v3(1, 1.75, 3), v3(0, 0, -1), 0, rgb);
+		assert_close(rgb[0], b * want * E, 0, 1e-9);
+		assert_close(rgb[1], b * 2 * want * E, 0, 1e-9);
+	}
+	{
+		/* x = 7, y = -1: the first column, tapered beyond x's end */
+		double c0 = 1 / (1 - 1 - 3.5), c1 = -2 * c0;
+
+		ray(&f, v3(7, -1, 3), v3(0, 0, -1), 0, rgb);
+		assert_close(rgb[2], b * (c0 * v[1][0] + c1 * v[2][0]) * E, 0,
+			1e-9);
+	}
+	teardown(&f);
+
+	/* colorpict: a 3 x 2 picture; the shorter side runs 0 .. 1 (up),
+	 * the longer 0 .. 1.5 (across), pixel centres at the grid points */
+	{
+		img_image im;
+		char path[128];
+		err_rec e;
+		int k;
+
+		assert_int_equal(img_alloc(&im, 3, 2, &e), ERR_OK);
+		for (k = 0; k < 18; k++)
+			im.rgb[k] = (float)(0.125 * (k + 1));
+		snprintf(path, sizeof path, "%s/p.hdr", data_dir);
+		assert_int_equal(img_write(path, &im, NULL, &e), ERR_OK);
+		setup_opts(&f,
+			"void light sun 0 0 3 1000 1000 1000\n"
+			"sun source s 0 0 4 .70710678118654752 0 .70710678118654752 "
+			"0.5\n"
+			"void colorpict pict 7 rr gg bb p.hdr p.cal Px Py 0 0\n"
+			"pict plastic floorm 0 0 5 1 1 1 0 0\n"
+			"floorm polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n",
+			&o);
+		/* the bottom left pixel (row 1 of the file, top down) at (0, 0),
+		 * the top right at (1.5, 1), halfway between the bottom middle
+		 * and right pixels at (1.125, 0) */
+		ray(&f, v3(0, 0, 3), v3(0, 0, -1), 0, rgb);
+		assert_close(rgb[0], (double)im.rgb[9] * E, 0, 1e-2);
+		ray(&f, v3(1.5, 1, 3), v3(0, 0, -1), 0, rgb);
+		assert_close(rgb[2], (double)im.rgb[8] * E, 0, 1e-2);
+		ray(&f, v3(1.125, 0, 3), v3(0, 0, -1), 0, rgb);
+		/* gg doubles its own channel */
+		assert_close(rgb[1], ((double)im.rgb[13] + (double)im.rgb[16]) *
+			E, 0, 1e-2);
+		teardown(&f);
+		img_free(&im);
+		remove_file("p.hdr");
+	}
+	{
+		scene sc;
+		render_ctx *c;
+		err_rec e;
+		const char *bad =
+			"void colordata tint 9 rr gg bb bad.dat bad.dat bad.dat p.cal "
+			"Px Py 0 0\n"
+			"tint plastic floorm 0 0 5 1 1 1 0 0\n"
+			"floorm polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n";
+
+		scene_init(&sc);
+		assert_int_equal(scene_read_text(&sc, bad, strlen(bad), "t.rad",
+			NULL, &e), ERR_OK);
+		assert_int_equal(render_new(&c, &sc, &o, &e), ERR_INPUT);
+		assert_int_equal(e.line, 1);
+		assert_non_null(strstr(e.msg, "ends before its value"));
+		scene_free(&sc);
+	}
+	remove_file("p.cal");
+	remove_file("lamp.dat");
+	remove_file("tint.dat");
+	remove_file("bad.dat");
+	rmdir(data_dir);
+}
+
 int
 main(void)
 {
@@ -412,6 +839,12 @@ main(void)
 		cmocka_unit_test(test_trans_smooth),
 		cmocka_unit_test(test_trans_rough),
 		cmocka_unit_test(test_trans_shadow),
+		cmocka_unit_test(test_colorfunc),
+		cmocka_unit_test(test_brightfunc),
+		cmocka_unit_test(test_spotlight),
+		cmocka_unit_test(test_illum),
+		cmocka_unit_test(test_mixfunc),
+		cmocka_unit_test(test_data_patterns),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
