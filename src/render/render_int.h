@@ -3,6 +3,7 @@
 #define GONIO_RENDER_INT_H
 
 #include <stdint.h>
+#include <string.h>
 
 #include "render.h"
 #include "models/brdf.h"
@@ -44,6 +45,23 @@ rt_rand(rt_rng *r)
 {
 	r->state += 0x9e3779b97f4a7c15ULL;
 	return (double)(rt_mix64(r->state) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/* A stream of its own for the rays from point p with normal n, derived
+ * from r without advancing it: what they draw leaves r's later draws (the
+ * direct light's samples) as they would be without them. */
+static inline void
+rt_rng_fork(rt_rng *r, vec3 p, vec3 n)
+{
+	const double v[6] = { p.x, p.y, p.z, n.x, n.y, n.z };
+	uint64_t h = r->state, bits;
+	int i;
+
+	for (i = 0; i < 6; i++) {
+		memcpy(&bits, &v[i], sizeof bits);
+		h = rt_mix64(h ^ bits);
+	}
+	r->state = h;
 }
 
 /* ---- geometry ------------------------------------------------------------ */
@@ -264,6 +282,8 @@ typedef struct rt_thread {
 
 void rt_trace(rt_thread *t, vec3 org, vec3 dir, int depth, double weight,
 	int crtype, int abdepth, int skip, double out[3]);
+/* Seconds on a monotonic clock (render_report.c). */
+double rt_clock_seconds(void);
 /* rt_trace that also gives the distance to the first hit (HUGE_VAL when
  * the ray escapes). */
 void rt_trace_dist(rt_thread *t, vec3 org, vec3 dir, int depth,

@@ -375,6 +375,7 @@ ambient(rt_thread *t, const shade_pt *sp, vec3 n, const double coef[3],
 	const render_ctx *c = t->c;
 	double sum[3] = { 0, 0, 0 }, w = weight * rt_bright(coef);
 	int nrays, i;
+	rt_rng main_rng;
 	vec3 u, v;
 
 	if (!(coef[0] > RT_FTINY || coef[1] > RT_FTINY || coef[2] > RT_FTINY))
@@ -383,12 +384,17 @@ ambient(rt_thread *t, const shade_pt *sp, vec3 n, const double coef[3],
 		add_scaled(out, coef, c->o.av, 1);
 		return;
 	}
+	/* ambient rays draw from a stream of their own, so that the direct
+	 * light's samples are those of -ab 0 */
+	main_rng = t->rng;
+	rt_rng_fork(&t->rng, sp->p, n);
 	if (c->amb_on) {
 		double val[3];
 
 		rt_amb_value(t, sp->p, n, depth, w, crtype, abdepth,
 			spawn_skip(sp), val);
 		add_scaled(out, coef, val, 1);
+		t->rng = main_rng;
 		return;
 	}
 	nrays = abdepth == 0 ? c->o.ad : 1;
@@ -407,6 +413,7 @@ ambient(rt_thread *t, const shade_pt *sp, vec3 n, const double coef[3],
 		sum[1] += rgb[1];
 		sum[2] += rgb[2];
 	}
+	t->rng = main_rng;
 	add_scaled(out, coef, sum, 1.0 / nrays);
 }
 
