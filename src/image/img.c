@@ -186,7 +186,7 @@ char *
 img_join_text(const img_write_opts *opts, err_rec *e)
 {
 	const char *sw = img_software(opts);
-	size_t len = strlen("SOFTWARE=") + strlen(sw) + 1, i;
+	size_t len = strlen("SOFTWARE=") + strlen(sw) + 40, i;
 	char *text, *p;
 
 	for (i = 0; i < opts->n_header_lines; i++)
@@ -202,7 +202,9 @@ img_join_text(const img_write_opts *opts, err_rec *e)
 		p += n;
 		*p++ = '\n';
 	}
-	sprintf(p, "SOFTWARE=%s", sw);
+	p += sprintf(p, "SOFTWARE=%s", sw);
+	if (opts->exposure != 1.0)
+		sprintf(p, "\nEXPOSURE=%.9g", opts->exposure);
 	return text;
 }
 

@@ -41,13 +41,17 @@
  *	      before the sRGB transfer (tools expose it as -e).  HDR: pixels are
  *	      multiplied by it and "EXPOSURE=<factor>" goes into the header, so
  *	      Radiance tools (and img_read) recover radiance by dividing.  EXR:
- *	      ignored, an EXR holds radiance as it is.
+ *	      pixels are multiplied by it and "EXPOSURE=<factor>" ends the
+ *	      comments; OpenEXR has no attribute readers divide by, so img_read
+ *	      returns the pixels as stored (exposure 1).
  *	  exr_pixel        IMG_EXR_HALF (default) or IMG_EXR_FLOAT.  Half output
  *	      saturates magnitudes above 65504 (the largest half) instead of
  *	      turning them into infinities.
  *	  exr_compression  IMG_EXR_ZIP (default), IMG_EXR_PIZ or IMG_EXR_NONE.
  *
  *	HDR: "#?RADIANCE", the header lines, SOFTWARE=, FORMAT=32-bit_rle_rgbe,
+ *	"PRIMARIES= 0.6400 0.3300 0.3000 0.6000 0.1500 0.0600 0.3127 0.3290"
+ *	(sRGB primaries, D65 white, as the EXR and PNG writers label theirs),
  *	EXPOSURE= when not 1, a blank line, "-Y h +X w", then scanlines top
  *	first: new-style run-length encoded for 8 <= w < 32768 (2, 2, w >> 8,
  *	w & 255, then the R, G, B and E planes as runs (128 + n, byte), n <= 127,

@@ -212,7 +212,8 @@ write_exr(exr_io *io, const char *name, const img_image *im,
 			for (x = 0; x < w; x++) {
 				const float *px = im->rgb + 3 * (((size_t)y + j) * w + x);
 				for (c = 0; c < 3; c++) {
-					float v = px[c];
+					float v = (float)((double)px[c] *
+						opts->exposure);
 					if (ptype == EXR_PIXEL_HALF)
 						v = v > HALF_MAX ? HALF_MAX
 							: v < -HALF_MAX ? -HALF_MAX : v;

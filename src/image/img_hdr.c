@@ -166,6 +166,8 @@ img_hdr_write_stream(FILE *fp, const char *name, const img_image *im,
 		fprintf(fp, "%s\n", opts->header_lines[i]);
 	fprintf(fp, "SOFTWARE=%s\n", img_software(opts));
 	fputs("FORMAT=" HDR_FORMAT "\n", fp);
+	/* the pixels are linear sRGB, as the EXR and PNG writers say */
+	fputs("PRIMARIES= " IMG_SRGB_PRIMARIES "\n", fp);
 	if (opts->exposure != 1.0)
 		fprintf(fp, "EXPOSURE=%.9g\n", opts->exposure);
 	fprintf(fp, "\n-Y %d +X %d\n", im->height, im->width);

@@ -31,7 +31,13 @@ int img_exr_write_af(afile *af, const char *name, const img_image *im,
 int img_png_write_af(afile *af, const char *name, const img_image *im,
 	const img_write_opts *opts, err_rec *e);
 
-/* Header lines plus "SOFTWARE=..." joined by newlines (malloc'd). */
+/* The primaries and white point of every picture written (sRGB, D65),
+ * as Radiance's PRIMARIES= line gives them: red, green, blue, white x y. */
+#define IMG_SRGB_PRIMARIES "0.6400 0.3300 0.3000 0.6000 0.1500 0.0600 " \
+	"0.3127 0.3290"
+
+/* Header lines plus "SOFTWARE=..." joined by newlines (malloc'd), and
+ * "EXPOSURE=..." when the exposure is not 1 (the EXR comments). */
 char *img_join_text(const img_write_opts *opts, err_rec *e);
 const char *img_software(const img_write_opts *opts);
 

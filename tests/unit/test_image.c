@@ -314,6 +314,8 @@ test_hdr_tiny_rle_bytes(void **state)
 		"VIEW= -vtv -vp 0 0 1 -vd 0 1 0 -vu 0 0 1 -vh 45 -vv 45\n"
 		"SOFTWARE=gonio-test\n"
 		"FORMAT=32-bit_rle_rgbe\n"
+		"PRIMARIES= 0.6400 0.3300 0.3000 0.6000 0.1500 0.0600 0.3127 "
+		"0.3290\n"
 		"\n"
 		"-Y 2 +X 10\n";
 	size_t hl = sizeof head - 1, n = 0, flen = 0;
@@ -350,7 +352,9 @@ static void
 test_hdr_flat_small_bytes(void **state)
 {
 	static const char head[] =
-		"#?RADIANCE\nSOFTWARE=gonio\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 3\n";
+		"#?RADIANCE\nSOFTWARE=gonio\nFORMAT=32-bit_rle_rgbe\n"
+		"PRIMARIES= 0.6400 0.3300 0.3000 0.6000 0.1500 0.0600 0.3127 "
+		"0.3290\n\n-Y 2 +X 3\n";
 	static const unsigned char pixels[] = {
 		128, 128, 128, 129,   0, 0, 0, 0,   128, 64, 32, 128,
 		192, 64, 0, 130,      0, 128, 0, 130,   0, 0, 0, 0,
@@ -544,6 +548,42 @@ test_hdr_exposure(void **state)
 	assert_close(info.exposure, 2, 0, 0);
 	assert_close((double)px_at(&back, 0, 0)[0], 128.5 / 128 / 2, 0, 1e-7);
 	assert_close((double)px_at(&back, 0, 0)[1], 64.5 / 128 / 2, 0, 1e-7);
+	img_read_info_free(&info);
+	img_free(&back);
+	img_free(&im);
+}
+
+/* Every HDR names its primaries (sRGB, D65: the EXR chromaticities); an
+ * EXR with an exposure holds the pixels times it and says so in its
+ * comments. */
+static void
+test_primaries_exr_exposure(void **state)
+{
+	char hdr[600], exr[600];
+	img_write_opts o;
+	img_read_info info;
+	img_image im, back;
+	unsigned char *file;
+	size_t len;
+	err_rec e;
+
+	assert_int_equal(img_alloc(&im, 1, 1, NULL), ERR_OK);
+	set_px(&im, 0, 0, 0.5f, 0.25f, 0.125f);
+	snprintf(hdr, sizeof hdr, "%s", path_in(state, "prim.hdr"));
+	snprintf(exr, sizeof exr, "%s", path_in(state, "exposed.exr"));
+	img_write_opts_init(&o);
+	assert_int_equal(img_write(hdr, &im, &o, &e), ERR_OK);
+	file = slurp(hdr, &len);
+	assert_non_null(strstr((const char *)file, "\nPRIMARIES= 0.6400 0.3300 "
+		"0.3000 0.6000 0.1500 0.0600 0.3127 0.3290\n"));
+	free(file);
+	o.exposure = 4;
+	assert_int_equal(img_write(exr, &im, &o, &e), ERR_OK);
+	assert_int_equal(img_read(exr, &back, &info, &e), ERR_OK);
+	assert_close(info.exposure, 1, 0, 0);
+	assert_close((double)px_at(&back, 0, 0)[0], 2, 0, 0);
+	assert_close((double)px_at(&back, 0, 0)[2], 0.5, 0, 0);
+	assert_non_null(strstr(info.text, "\nEXPOSURE=4"));
 	img_read_info_free(&info);
 	img_free(&back);
 	img_free(&im);
@@ -1466,6 +1506,7 @@ main(void)
 		cmocka_unit_test(test_hdr_rle_flat_colour_small),
 		cmocka_unit_test(test_hdr_round_trip_random),
 		cmocka_unit_test(test_hdr_exposure),
+		cmocka_unit_test(test_primaries_exr_exposure),
 		cmocka_unit_test(test_hdr_read_handmade_flat),
 		cmocka_unit_test(test_hdr_read_handmade_rle),
 		cmocka_unit_test(test_hdr_read_stream_memory),
