@@ -960,15 +960,6 @@ rt_stack_bytes(const render_ctx *c)
 	return cal_stack_bytes(NULL) + levels * (8u << 10) + (1u << 20);
 }
 
-static double
-now_seconds(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 int
 render_image(render_ctx *c, const render_view *v, int xres, int yres,
 	float *rgb, render_progress_fn progress, void *ud, err_rec *e)
@@ -976,7 +967,7 @@ render_image(render_ctx *c, const render_view *v, int xres, int yres,
 	pthread_t tid[RT_MAX_THREADS];
 	pthread_attr_t attr;
 	int nthreads = c->o.threads, started = 0, i, rc;
-	double t0 = now_seconds();
+	double t0 = rt_clock_seconds();
 	job j;
 
 	if ((rc = render_view_check(v, e)) != ERR_OK)
@@ -1057,7 +1048,7 @@ render_image(render_ctx *c, const render_view *v, int xres, int yres,
 			*e = c->func_err;
 		return c->func_err.code;
 	}
-	c->st.seconds += now_seconds() - t0;
+	c->st.seconds += rt_clock_seconds() - t0;
 	return ERR_OK;
 }
 

@@ -162,8 +162,22 @@ int render_new(render_ctx **out, const scene *s, const render_opts *o,
 	err_rec *e);
 void render_free(render_ctx *c);
 
-/* Called from worker threads (serialised) after each finished row. */
+/* Called from worker threads (serialised) after each finished row (or
+ * tile: rows_done counts the pixels done in rows). */
 typedef void (*render_progress_fn)(void *ud, int rows_done, int rows_total);
+
+/*
+ * When to report progress, as rpict's -t does: render_meter_due is true
+ * for the first call at least every seconds after the start or the last
+ * report (seconds 0: every call) and for the last row, and then writes
+ * "P% (D of T rows) after S s" into buf.
+ */
+typedef struct render_meter {
+	double every, start, last;
+} render_meter;
+void render_meter_start(render_meter *m, double seconds);
+int render_meter_due(render_meter *m, int rows_done, int rows_total,
+	char *buf, size_t size);
 
 /* Render xres x yres pixels into rgb (3 floats a pixel, row 0 at the top);
  * statistics accumulate over calls. */
@@ -189,8 +203,20 @@ int render_rays(render_ctx *c, const double *rays, size_t n, double *rgb,
 	err_rec *e);
 int render_rays_write(FILE *out, const char *name, const double *rgb,
 	size_t n, err_rec *e);
+/* All three: every ray of in read and traced before the first line goes
+ * to out. */
+int render_rays_stream(render_ctx *c, FILE *in, const char *in_name,
+	FILE *out, const char *out_name, err_rec *e);
 
 void render_get_stats(const render_ctx *c, render_stats *st);
+
+/* render_report.c: the options as "-samples .. -simulate .." lines (as
+ * vtrace -defaults prints them); line i of the report on what the pictures
+ * of an xres x yres resolution cost (rays by kind, the irradiance cache,
+ * compute errors, the plan, the time), 0 past the last. */
+void render_opts_format(const render_opts *o, char *buf, size_t size);
+int render_report_line(const render_ctx *c, int xres, int yres, int i,
+	char *buf, size_t size);
 
 /* The first function error other than a compute error met so far (with
  * keep_going, where it did not stop the picture), or NULL. */

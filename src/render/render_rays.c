@@ -164,3 +164,23 @@ render_rays_write(FILE *out, const char *name, const double *rgb, size_t n,
 		return err_set_errno(e, "cannot write", name);
 	return ERR_OK;
 }
+
+int
+render_rays_stream(render_ctx *c, FILE *in, const char *in_name, FILE *out,
+	const char *out_name, err_rec *e)
+{
+	double *rays = NULL, *rgb = NULL;
+	size_t n = 0;
+	int rc = render_rays_read(in, in_name, &rays, &n, e);
+
+	if (rc == ERR_OK) {
+		rgb = malloc((n ? n : 1) * 3 * sizeof *rgb);
+		rc = rgb == NULL ? err_set(e, ERR_NOMEM, "out of memory") :
+			render_rays(c, rays, n, rgb, e);
+	}
+	if (rc == ERR_OK)
+		rc = render_rays_write(out, out_name, rgb, n, e);
+	free(rays);
+	free(rgb);
+	return rc;
+}

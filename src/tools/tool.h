@@ -12,6 +12,7 @@
 #include "base/err.h"
 #include "meter/meter.h"
 #include "models/brdf.h"
+#include "render/render.h"
 #include "tool_opt.h"
 
 /* Print "prog: msg" for e; return its exit status. */
@@ -125,5 +126,11 @@ int tool_run_with_cal_stack(const char *prog, int (*fn)(int, char **),
  * blanks or shell characters quoted, line breaks and quotes made '?'
  * (malloc'ed; NULL when out of memory). */
 char *tool_command_line(const char *name, int argc, char **argv);
+
+/* vtrace's rendering options (into ro), -t (seconds into *report) and
+ * rpict's options read and ignored, as TOOL_RENDER_OPTS entries and the
+ * end, written to out. */
+#define TOOL_RENDER_OPTS 30
+void tool_render_opts(render_opts *ro, double *report, tool_opt *out);
 
 #endif

@@ -71,6 +71,7 @@ opt_words(const tool_opt *o)
 		return 0;
 	case TOOL_REAL:
 	case TOOL_CALL:
+	case TOOL_IGNORED:
 		return o->nval;
 	default:
 		return 1;
@@ -160,6 +161,12 @@ apply(const tool_cmd *c, const tool_opt *o, char **arg)
 		rc = o->fn(o, arg, &e);
 		break;
 	case TOOL_OLD:
+		break;
+	case TOOL_IGNORED:
+		fprintf(stderr, "%s: %s", c->prog, o->name);
+		for (k = 0; k < o->nval; k++)
+			fprintf(stderr, " %s", arg[1 + k]);
+		fprintf(stderr, " ignored: %s\n", o->help);
 		break;
 	}
 	if (rc != ERR_OK) {
@@ -289,7 +296,7 @@ void
 tool_help(const tool_cmd *c)
 {
 	const tool_opt *o;
-	int nold = 0, i;
+	int nold = 0, nignored = 0, i;
 
 	printf("usage: %s [options]%s%s\n", c->prog, c->operands[0] ? " " : "",
 		c->operands);
@@ -300,8 +307,9 @@ tool_help(const tool_cmd *c)
 		const char *mv = o->metavar;
 		int len;
 
-		if (o->kind == TOOL_OLD) {
-			nold++;
+		if (o->kind == TOOL_OLD || o->kind == TOOL_IGNORED) {
+			nold += o->kind == TOOL_OLD;
+			nignored += o->kind == TOOL_IGNORED;
 			continue;
 		}
 		if (o->kind == TOOL_CHOICE && mv == NULL) {
@@ -327,6 +335,19 @@ tool_help(const tool_cmd *c)
 				printf("%s %s for %s", k++ ? "," : "", o->name,
 					o->new_name);
 		printf(".\n");
+	}
+	if (nignored > 0) {
+		printf("\nRead and ignored, with a note on the standard error:\n");
+		for (i = 0; (o = opt_at(c, i)) != NULL; i++)
+			if (o->kind == TOOL_IGNORED) {
+				char head[64];
+
+				snprintf(head, sizeof head, "  %s%s%s", o->name,
+					o->metavar != NULL ? " " : "",
+					o->metavar != NULL ? o->metavar : "");
+				printf("%-22s", head);
+				wrap(o->help, 22, 22);
+			}
 	}
 	if (c->more != NULL) {
 		printf("\n");

@@ -23,8 +23,11 @@ enum tool_opt_kind {
 	                   values[index] when values is given */
 	TOOL_CALL,      /* fn(o, arg) with arg[0] the option, then nval
 	                   words; fn finds its data in o->dest */
-	TOOL_OLD        /* an old name of new_name: a note on stderr, then
+	TOOL_OLD,       /* an old name of new_name: a note on stderr, then
 	                   read as new_name */
+	TOOL_IGNORED    /* another program's option, read with its nval
+	                   words (numbers when numbers is set) and ignored:
+	                   help, why, goes to stderr */
 };
 
 struct tool_opt;

@@ -26,6 +26,8 @@ typedef struct settings {
 	int nout;
 	int format;
 	double exposure;
+	double report;          /* -t: seconds between progress lines */
+	render_meter meter;
 	int allow_commands;
 	int stats, defaults;
 	int rays;               /* -i: the ray mode */
@@ -44,16 +46,11 @@ usage_error(const char *msg)
 static void
 print_defaults(const settings *s)
 {
-	char view[512];
+	char view[512], opts[512];
 
 	render_view_format(&s->view, view, sizeof view);
-	printf("-x %d -y %d\n%s\n-samples %d -threads %d\n-ab %d -ad %d "
-		"-aa %g -ar %d -av %g %g %g\n-st %g -ls %d -lr %d -lw %g -seed %lu\n"
-		"-simulate %s\n", s->xres, s->yres, view + 1, s->ro.samples,
-		s->ro.threads, s->ro.ab, s->ro.ad, s->ro.aa, s->ro.ar,
-		s->ro.av[0], s->ro.av[1],
-		s->ro.av[2], s->ro.st, s->ro.light_samples, s->ro.lr, s->ro.lw, s->ro.seed,
-		s->ro.simulate_all ? "all" : "needed");
+	render_opts_format(&s->ro, opts, sizeof opts);
+	printf("-x %d -y %d\n%s\n%s\n", s->xres, s->yres, view + 1, opts);
 }
 
 /* A view option: render_view_option reads it with its words. */
@@ -65,23 +62,9 @@ opt_view(const tool_opt *o, char **arg, err_rec *e)
 	return rc < 0 ? rc : ERR_OK;
 }
 
-static int
-opt_seed(const tool_opt *o, char **arg, err_rec *e)
-{
-	double v;
-	int rc = parse_real(arg[1], arg[0], 0, 4294967295.0, &v, e);
-
-	if (rc == ERR_OK && v != (double)(unsigned long)v)
-		return err_set(e, ERR_INPUT, "-seed: '%s' is not a whole number",
-			arg[1]);
-	*(unsigned long *)o->dest = (unsigned long)v;
-	return rc;
-}
-
 #define VIEW_OPT(nm, n, mv, text) { .name = nm, .kind = TOOL_CALL, \
 	.nval = n, .numbers = n > 0, .fn = opt_view, .dest = &s->view, \
 	.metavar = mv, .help = text }
-
 /* 0 to go on, TOOL_DONE after the help or the defaults, or an exit
  * status. */
 static int
@@ -90,8 +73,7 @@ parse_args(settings *s, int argc, char **argv)
 	const char *const formats[] = { "hdr", "exr", "png", NULL };
 	const int format_values[] = { IMG_FORMAT_HDR, IMG_FORMAT_EXR,
 		IMG_FORMAT_PNG };
-	const char *const simulate[] = { "needed", "all", NULL };
-	tool_opt opts[] = {
+	tool_opt shared[TOOL_RENDER_OPTS + 1], opts[] = {
 		{ .name = "-o", .kind = TOOL_STRINGS, .dest = s->out,
 		  .max = VT_MAX_OUT, .seen = &s->nout, .metavar = "file",
 		  .help = "Write the picture (.hdr .pic .exr .png) to the file; "
@@ -102,7 +84,7 @@ parse_args(settings *s, int argc, char **argv)
 		  "suffix." },
 		{ .name = "-exposure", .kind = TOOL_REAL, .nval = 1, .lo = 1e-30,
 		  .hi = 1e30, .dest = &s->exposure, .metavar = "factor",
-		  .help = "Exposure (PNG pixels, HDR EXPOSURE=)." },
+		  .help = "Multiply the pixels (HDR, EXR: and say so)." },
 		{ .name = "-x", .kind = TOOL_INT, .lo = 1, .hi = IMG_MAX_DIM,
 		  .dest = &s->xres, .metavar = "n", .help = "Maximum horizontal "
 		  "resolution (512), reduced to the view's aspect." },
@@ -120,57 +102,12 @@ parse_args(settings *s, int argc, char **argv)
 		{ .name = "-vf", .kind = TOOL_CALL, .nval = 1, .fn = opt_view,
 		  .dest = &s->view, .metavar = "file", .help = "View options "
 		  "from a file (a picture's VIEW= lines, or option lines)." },
-		{ .name = "-samples", .kind = TOOL_INT, .lo = 1, .hi = 1 << 20,
-		  .dest = &s->ro.samples, .metavar = "n", .help = "Samples per "
-		  "pixel (1: pixel centres)." },
-		{ .name = "-threads", .kind = TOOL_INT, .lo = 0, .hi = 256,
-		  .dest = &s->ro.threads, .metavar = "n", .help = "Threads (0: "
-		  "all processors)." },
-		{ .name = "-ab", .kind = TOOL_INT, .lo = 0, .hi = 100,
-		  .dest = &s->ro.ab, .metavar = "n", .help = "Diffuse "
-		  "bounces." },
-		{ .name = "-ad", .kind = TOOL_INT, .lo = 1, .hi = 1 << 20,
-		  .dest = &s->ro.ad, .metavar = "n", .help = "Ambient rays at the "
-		  "first bounce." },
-		{ .name = "-aa", .kind = TOOL_REAL, .nval = 1, .lo = 0, .hi = 1,
-		  .dest = &s->ro.aa, .metavar = "a", .help = "Irradiance cache "
-		  "accuracy (.2; 0: no cache, every ambient value sampled)." },
-		{ .name = "-ar", .kind = TOOL_INT, .lo = 0, .hi = 1 << 20,
-		  .dest = &s->ro.ar, .metavar = "n", .help = "Irradiance cache "
-		  "resolution: records need be no nearer than the scene size "
-		  "over n (64; 0: no limit)." },
-		{ .name = "-av", .kind = TOOL_REAL, .nval = 3, .lo = 0, .hi = 1e30,
-		  .dest = s->ro.av, .metavar = "r g b", .help = "The ambient "
-		  "value where bounces stop." },
-		{ .name = "-st", .kind = TOOL_REAL, .nval = 1, .lo = 0, .hi = 1,
-		  .dest = &s->ro.st, .metavar = "s", .help = "Specular sampling "
-		  "threshold (.15)." },
-		{ .name = "-ls", .kind = TOOL_INT, .lo = 1, .hi = 1 << 16,
-		  .dest = &s->ro.light_samples, .metavar = "n", .help = "Samples "
-		  "per area light (4, rounded to a square)." },
-		{ .name = "-lr", .kind = TOOL_INT, .lo = 0, .hi = 1000,
-		  .dest = &s->ro.lr, .metavar = "n", .help = "Ray depth limit "
-		  "(7; 0: none)." },
-		{ .name = "-lw", .kind = TOOL_REAL, .nval = 1, .lo = 0,
-		  .hi = 0.999, .dest = &s->ro.lw, .metavar = "w", .help = "Ray "
-		  "weight limit (1e-4)." },
-		{ .name = "-seed", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
-		  .fn = opt_seed, .dest = &s->ro.seed, .metavar = "n",
-		  .help = "Random seed (0)." },
-		{ .name = "-simulate", .kind = TOOL_CHOICE,
-		  .dest = &s->ro.simulate_all, .choices = simulate,
-		  .metavar = "needed|all", .help = "Skip what the scene does not "
-		  "need (the default), or not." },
 		{ .name = "-allow-commands", .kind = TOOL_FLAG,
 		  .dest = &s->allow_commands, .help = "Run the !command lines of "
 		  "scene files." },
 		{ .name = "-rays", .kind = TOOL_FLAG, .dest = &s->rays,
 		  .help = "Ray mode: rays 'ox oy oz dx dy dz' on standard input, "
 		  "one 'r g b' radiance a line out." },
-		{ .name = "-keep-going", .kind = TOOL_FLAG,
-		  .dest = &s->ro.keep_going, .help = "A failing function material "
-		  "skips samples instead of stopping; report the pixels "
-		  "affected." },
 		{ .name = "-stats", .kind = TOOL_FLAG, .dest = &s->stats,
 		  .help = "Print rays by kind, what was switched off, and the "
 		  "time." },
@@ -178,16 +115,18 @@ parse_args(settings *s, int argc, char **argv)
 		  .help = "Print the settings and exit." },
 		{ .name = "-f", .kind = TOOL_OLD, .new_name = "-format" },
 		{ .name = "-e", .kind = TOOL_OLD, .new_name = "-exposure" },
-		{ .name = "-s", .kind = TOOL_OLD, .new_name = "-samples" },
-		{ .name = "-n", .kind = TOOL_OLD, .new_name = "-threads" },
 		{ .name = "-i", .kind = TOOL_OLD, .new_name = "-rays" },
 		{ .name = NULL }
 	};
 	const tool_cmd cmd = { .prog = "vtrace", .operands = "[scene.rad ...]",
 		.about = "Render a Radiance scene (standard input without files) to "
-		"a Radiance HDR, OpenEXR or PNG picture.", .opts = opts,
+		"a Radiance HDR, OpenEXR or PNG picture.", .shared = shared,
+		.opts = opts,
 		.max_ops = -1 };
-	int rc = tool_parse(&cmd, argc, argv, &s->files, &s->nfiles);
+	int rc;
+
+	tool_render_opts(&s->ro, &s->report, shared);
+	rc = tool_parse(&cmd, argc, argv, &s->files, &s->nfiles);
 
 	if (rc != 0)
 		return rc;
@@ -198,10 +137,18 @@ parse_args(settings *s, int argc, char **argv)
 	return 0;
 }
 
+/* A line every -t seconds, or one line rewritten on a terminal. */
 static void
 progress(void *ud, int done, int total)
 {
-	(void)ud;
+	settings *s = ud;
+	char line[128];
+
+	if (s->report > 0) {
+		if (render_meter_due(&s->meter, done, total, line, sizeof line))
+			fprintf(stderr, "%s: %s\n", prog, line);
+		return;
+	}
 	fprintf(stderr, "\r%s: %3d%% (%d of %d rows)", prog,
 		(int)(100.0 * done / total), done, total);
 	if (done == total)
@@ -211,26 +158,12 @@ progress(void *ud, int done, int total)
 static void
 print_stats(const render_ctx *c, const settings *s)
 {
-	render_stats st;
-	int i, n = render_plan_count(c);
+	char line[600];
+	int i;
 
-	render_get_stats(c, &st);
-	fprintf(stderr, "%s: rays: primary %llu, shadow %llu (%llu more not "
-		"needed), specular %llu, glossy %llu, ambient %llu\n", prog,
-		st.primary, st.shadow, st.shadow_skipped, st.specular, st.glossy,
-		st.ambient);
-	if (st.amb_records)
-		fprintf(stderr, "%s: irradiance cache: %llu records, %llu values "
-			"interpolated\n", prog, st.amb_records, st.amb_reused);
-	if (st.func_errors)
-		fprintf(stderr, "%s: function compute errors: %llu samples "
-			"skipped\n", prog, st.func_errors);
-	for (i = 0; i < n; i++)
-		fprintf(stderr, "%s: %s\n", prog, render_plan_line(c, i));
-	fprintf(stderr, "%s: %.3f s, %d x %d pixels, %d samples each, %d "
-		"threads\n", prog, st.seconds, s->xres, s->yres, s->ro.samples,
-		s->ro.threads > 0 ? s->ro.threads :
-		(int)sysconf(_SC_NPROCESSORS_ONLN));
+	for (i = 0; render_report_line(c, s->xres, s->yres, i, line,
+		sizeof line); i++)
+		fprintf(stderr, "%s: %s\n", prog, line);
 }
 
 static int read_scene(const settings *s, scene *sc, render_ctx **c,
@@ -242,8 +175,6 @@ ray_mode(settings *s)
 {
 	scene sc;
 	render_ctx *c = NULL;
-	double *rays = NULL, *rgb = NULL;
-	size_t n = 0;
 	err_rec e;
 	int rc;
 
@@ -253,17 +184,9 @@ ray_mode(settings *s)
 			"scene files");
 	if (s->nout > 0)
 		return usage_error("-rays writes to standard output, not -o files");
-	if ((rc = read_scene(s, &sc, &c, &e)) == ERR_OK &&
-	    (rc = render_rays_read(stdin, "standard input", &rays, &n, &e)) ==
-	    ERR_OK) {
-		rgb = malloc((n ? n : 1) * 3 * sizeof *rgb);
-		rc = rgb == NULL ? err_set(&e, ERR_NOMEM, "out of memory") :
-			render_rays(c, rays, n, rgb, &e);
-	}
-	if (rc == ERR_OK)
-		rc = render_rays_write(stdout, "standard output", rgb, n, &e);
-	free(rays);
-	free(rgb);
+	if ((rc = read_scene(s, &sc, &c, &e)) == ERR_OK)
+		rc = render_rays_stream(c, stdin, "standard input", stdout,
+			"standard output", &e);
 	render_free(c);
 	scene_free(&sc);
 	if (rc != ERR_OK)
@@ -330,10 +253,11 @@ render_picture(settings *sp, int argc, char **argv)
 		return tool_fail(prog, &e);
 	}
 	render_view_resolution(&s.view, &s.xres, &s.yres);
+	render_meter_start(&s.meter, s.report);
 	if ((rc = img_alloc(&im, s.xres, s.yres, &e)) != ERR_OK)
 		goto done;
 	rc = render_image(c, &s.view, s.xres, s.yres, im.rgb,
-		isatty(STDERR_FILENO) ? progress : NULL, NULL, &e);
+		s.report > 0 || isatty(STDERR_FILENO) ? progress : NULL, &s, &e);
 	if (rc != ERR_OK)
 		goto done;
 	if (s.stats)

@@ -63,6 +63,35 @@ vtrace $view -x 8 -y 8 -stats -o st.hdr s.rad 2> st.err || fail "-stats"
 grep -q 'rays: primary 48,' st.err || fail "-stats primary rays"
 grep -q 'ambient rays: off (-ab 0)' st.err || fail "-stats plan"
 
+# every HDR names its primaries; -exposure scales an EXR too (the pixels
+# of -exposure 2 are twice those of 1, read back through pcompare's
+# reader); -t reports progress off a terminal; rpict's -ps and -dj are
+# read, noted and ignored (the same pixels)
+grep -a -q '^PRIMARIES= 0.6400 0.3300 0.3000 0.6000 0.1500 0.0600 0.3127 0.3290$' a.hdr ||
+	fail "hdr PRIMARIES= line"
+vtrace $view -x 16 -y 16 -exposure 2 -format exr -o e2.exr s.rad &&
+	vtrace $view -x 16 -y 16 -format exr -o e1.exr s.rad &&
+	vtrace $view -x 16 -y 16 -o e1.hdr s.rad || fail "exr exposure renders"
+pcompare -rmse 0.01 e1.exr e1.hdr > /dev/null || fail "exr and hdr differ"
+pcompare -q -rmse 0.01 e2.exr e1.hdr > /dev/null && fail "-exposure 2 left the exr as it was"
+vtrace $view -x 8 -y 8 -t 1e-9 -o t.hdr s.rad 2> t.err || fail "-t"
+grep -q '^vtrace: 100% (6 of 6 rows) after [0-9.]* s$' t.err || fail "-t lines: $(cat t.err)"
+vtrace $view -x 40 -y 40 -ps 4 -dj .7 -o ps.hdr s.rad 2> ps.err || fail "-ps -dj"
+grep -q '^vtrace: -ps 4 ignored: every pixel is traced' ps.err || fail "-ps note"
+grep -q '^vtrace: -dj .7 ignored: ' ps.err || fail "-dj note"
+pixels ps.hdr > pps; cmp -s pa pps || fail "-ps -dj changed the picture"
+# the irradiance cache: on by default with -ab, off with -aa 0; against
+# -aa 0 -ad 512, 64 rays a record are nearer than 64 at every point
+# (measured: 0.127 and 0.242 relative RMSE)
+vtrace $view -x 16 -y 16 -ab 1 -ad 64 -stats -o c1.hdr s.rad 2> c1.err &&
+	vtrace $view -x 16 -y 16 -ab 1 -ad 64 -aa 0 -stats -o c0.hdr s.rad 2> c0.err &&
+	vtrace $view -x 16 -y 16 -ab 1 -ad 512 -aa 0 -o cr.hdr s.rad ||
+	fail "-aa renders"
+grep -q 'irradiance cache: [0-9]* records' c1.err || fail "cache stats"
+grep -q 'irradiance cache: off (-aa 0)' c0.err || fail "-aa 0 plan line"
+pcompare -rmse 0.16 c1.hdr cr.hdr > /dev/null || fail "cache picture far from -ad 512"
+pcompare -q -rmse 0.16 c0.hdr cr.hdr > /dev/null && fail "-aa 0 -ad 64 as near as the cache"
+
 # bad input: one message with file:line, exit 1, no picture left behind
 check_bad() {   # expected message fragment, scene text
 	printf '%s\n' "$2" > bad.rad
@@ -180,7 +209,7 @@ vtrace -vtl -o u.hdr s.rad 2> err; [ $? -eq 1 ] || fail "-vtl accepted"
 vtrace -o u.hdr missing.rad 2> err; [ $? -eq 2 ] || fail "missing file status"
 grep -q "cannot open 'missing.rad'" err || fail "missing file message"
 help_lists vtrace -o -format -exposure -x -y -vp -vd -vu -vh -vv -vf -samples \
-	-threads -ab -ad -aa -ar -av -st -ls -lr -lw -seed -simulate -allow-commands -stats \
+	-threads -ab -ad -aa -ar -av -st -ls -lr -lw -seed -simulate -allow-commands -stats -t -ps -dj \
 	-defaults -rays
 
 [ $fails -eq 0 ] && echo "vtrace: all checks passed"
