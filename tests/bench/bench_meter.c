@@ -3,13 +3,16 @@
  * roughness, the evaluations, wall time and true error of a reading at
  * relative tolerances 1e-3, 1e-6 and 1e-9, the truth being a 1e-12
  * reading.  The material is a pure lobe (s = 1, black base, no Fresnel
- * scaling), the integrand of the peer study in cubature.md §4.
+ * scaling), the integrand of the peer study in doc/cubature.md §5.
  *
- * Prints a Markdown table, then the comparison with the peers' figures
- * (60 deg, 1e-6) measured in the same run, then what the plane of
- * incidence being a plane of symmetry saves: the same readings by the
- * general path (an anisotropic twin, widths differing in the last bit,
- * turned 45 degrees).
+ * Prints a Markdown table, then the comparison with the peers (60 deg,
+ * 1e-6: their counts measured once on the same integrand, doc/cubature.md
+ * §5), then what the plane of incidence being a plane of symmetry saves:
+ * the same readings by the general path (an anisotropic twin, widths
+ * differing in the last bit, turned 45 degrees), then the other
+ * instruments, then the dense grid: 40 widths log-spaced from 1e-5 to
+ * 0.3 at 1e-6 on every instrument, the dearest reading of each and the
+ * false "converged" against readings at 1e-10.
  */
 #include <math.h>
 #include <stdio.h>
@@ -114,6 +117,106 @@ other_instruments_table(meter_work *w)
 	return false_converged;
 }
 
+/* A pure lobe of width alpha, the bench's material. */
+static int
+pure_lobe(double alpha, brdf_inst *b)
+{
+	err_rec e;
+
+	brdf_inst_init(b, brdf_find("ward-gmd"));
+	brdf_inst_set(b, 0, alpha);
+	b->spec = 1.0;
+	b->colour[0] = b->colour[1] = b->colour[2] = 0.0;
+	if (brdf_inst_finish(b, &e) != ERR_OK) {
+		fprintf(stderr, "bench_meter: %s\n", e.msg);
+		return -1;
+	}
+	return 0;
+}
+
+/* One reading, untimed. */
+static int
+plain_reading(const meter_instrument *ins, const brdf_inst *b, double rel,
+	double abs_gu, meter_work *w, meter_reading *r)
+{
+	meter_opts o;
+	err_rec e;
+
+	meter_opts_init(&o);
+	o.rel_tol = rel;
+	o.abs_tol = abs_gu;
+	o.max_evals = 500000000;
+	if (meter_read(ins, NULL, b, &o, w, r, &e) != ERR_OK) {
+		fprintf(stderr, "bench_meter: %s\n", e.msg);
+		return -1;
+	}
+	return 0;
+}
+
+/*
+ * The dense grid: 40 widths log-spaced from 1e-5 to 0.3, at relative
+ * tolerance 1e-6 (D523 with no absolute tolerance, E430 with 0.001 GU:
+ * the haze of a narrow lobe is 0), the truth a reading at 1e-10 (and
+ * 1e-7 GU).  Prints the dearest reading of each instrument against its
+ * target; returns the number of false "converged", or -1.
+ */
+static int
+dense_grid_table(meter_work *w)
+{
+	static const char *ids[] = { "d523-20", "d523-60", "d523-85", "e430-30",
+		"e430-doi", "e430-h2", "e430-h5", "e430-20" };
+	const double rel = 1e-6;
+	const int n = 40;
+	int false_total = 0;
+	size_t i;
+
+	printf("\nThe dense grid: %d widths alpha log-spaced from 1e-5 to 0.3, "
+	    "relative tolerance %g (E430 also 0.001 GU), true error against "
+	    "1e-10 (1e-7 GU); the dearest reading of each instrument:\n\n",
+	    n, rel);
+	printf("| instrument | dearest evaluations | at alpha | median | target | "
+	    "met | budget | false 'converged' |\n");
+	printf("|---|---|---|---|---|---|---|---|\n");
+	for (i = 0; i < sizeof ids / sizeof ids[0]; i++) {
+		const meter_instrument *ins = meter_instrument_find(ids[i]);
+		int d523 = strncmp(ids[i], "d523", 4) == 0;
+		double abs_gu = d523 ? 0.0 : 1e-3, ref_abs = d523 ? 0.0 : 1e-7;
+		long worst = 0, target = d523 ? 60000 : 100000, ev[40];
+		double worst_alpha = 0;
+		int k, nfalse = 0, nbudget = 0;
+
+		for (k = 0; k < n; k++) {
+			double alpha = 1e-5 * exp(k / (n - 1.0) * log(0.3 / 1e-5));
+			meter_reading r, ref;
+			brdf_inst b;
+			int j;
+
+			if (pure_lobe(alpha, &b) != 0 ||
+			    plain_reading(ins, &b, rel, abs_gu, w, &r) != 0 ||
+			    plain_reading(ins, &b, 1e-10, ref_abs, w, &ref) != 0)
+				return -1;
+			if (r.status != METER_CONVERGED)
+				nbudget++;
+			else if (fabs(r.value - ref.value) >
+			    fmax(rel * fabs(ref.value), abs_gu))
+				nfalse++;
+			if (r.evals > worst) {
+				worst = r.evals;
+				worst_alpha = alpha;
+			}
+			/* insertion sort for the median */
+			for (j = k; j > 0 && ev[j - 1] > r.evals; j--)
+				ev[j] = ev[j - 1];
+			ev[j] = r.evals;
+		}
+		printf("| %s | %ld | %.3g | %ld | <= %ld | %s | %d | %d |\n", ids[i],
+		    worst, worst_alpha, (ev[n / 2 - 1] + ev[n / 2]) / 2, target,
+		    worst <= target ? "yes" : "no", nbudget, nfalse);
+		false_total += nfalse;
+	}
+	return false_total;
+}
+
 /* The plane-of-symmetry saving at 1e-6, in evaluations and in time. */
 static int
 symmetry_table(meter_work *w)
@@ -207,16 +310,23 @@ main(void)
 					evals60[j] = r.evals;
 			}
 		}
-	printf("\nAt 60 deg and 1e-6 (peer figures from the Cubpack++ / "
-	    "hcubature study, cubature.md §4):\n\n");
-	printf("| alpha | gonio | best peer | ratio | target | met |\n");
+	printf("\nAt 60 deg and 1e-6, beside the peers on the same integrand "
+	    "(measured once, doc/cubature.md §5; the best is the cheapest run "
+	    "that met the tolerance):\n\n");
+	printf("| alpha | gonio | Cubpack++ | Cubpack++ seeded | hcubature | "
+	    "gonio / best peer |\n");
 	printf("|---|---|---|---|---|---|\n");
-	printf("| 0.01 | %ld | 157000 | %.2f | <= 50000 | %s |\n", evals60[1],
-	    (double)evals60[1] / 157000.0, evals60[1] <= 50000 ? "yes" : "no");
-	printf("| 0.001 | %ld | 309000 | %.2f | <= 100000 | %s |\n",
-	    evals60[2], (double)evals60[2] / 309000.0,
-	    evals60[2] <= 100000 ? "yes" : "no");
+	printf("| 0.1 | %ld | 4107 | 4107 | 7599 | %.2f |\n", evals60[0],
+	    (double)evals60[0] / 4107.0);
+	printf("| 0.01 | %ld | 159063 | 150627 | 195891 | %.2f |\n", evals60[1],
+	    (double)evals60[1] / 150627.0);
+	printf("| 0.001 | %ld | fails (1098345, 2 %% wrong) | 299737 | 312613, "
+	    "claims success, 1.07e-6 wrong | %.2f |\n", evals60[2],
+	    (double)evals60[2] / 299737.0);
 	if (symmetry_table(&w) != 0 || (fc = other_instruments_table(&w)) < 0)
+		return 2;
+	false_converged += fc;
+	if ((fc = dense_grid_table(&w)) < 0)
 		return 2;
 	false_converged += fc;
 	meter_work_free(&w);
