@@ -45,6 +45,9 @@
  * dearer). */
 #define METER_INNER_FRACTION 0.5
 #define METER_INNER_FRACTION_FLAT 0.9
+/* See meter_flux_tol: how many times its share one inner integral may
+ * cost. */
+#define METER_INNER_SHARE 4
 /* Inner axes are mapped when the lobe is narrower than this fraction of
  * the aperture half-width, and segments within METER_MAP_REACH widths of
  * its centre (lobes) or METER_STEP_REACH widths (steps of the outer
@@ -411,6 +414,10 @@ outer_integrand(const double *x, void *vctx, unsigned fdim, double *fval,
 	rc = meter_inner_flux(c, px, py, &jac, &cos_s, &res);
 	if (rc != 0)
 		return rc;
+	/* an inner integral that ran out leaves the reading unconverged
+	 * whatever follows: stop rather than spend the rest */
+	if (c->budget_hit)
+		return METER_ABORT_BUDGET;
 	if (cos_s <= 0.0) {
 		fval[0] = ferr[0] = 0.0;
 	} else {
@@ -732,6 +739,18 @@ meter_flux_tol(const meter_geom *g, double offset, const brdf_inst *b,
 		return ERR_OK;
 	}
 	ncell = map_cells(&c->src_map[0], &c->src_map[1], cells, &dom);
+	/* One inner integral may take at most METER_INNER_SHARE times its
+	 * share of the budget over the outer points the initial cells alone
+	 * need: one that needs more leaves too little for the others, and
+	 * the reading stops there on its budget instead of spending it all
+	 * (a lobe turned against the maps costs a million evaluations per
+	 * inner integral). */
+	{
+		long pts = (long)ncell * 37 / (c->symmetric ? 2 : 1);
+
+		c->inner_cap = c->budget / (pts > METER_INNER_SHARE ?
+			pts / METER_INNER_SHARE : 1);
+	}
 
 	memset(&oo, 0, sizeof oo);
 	oo.fdim = 1;
