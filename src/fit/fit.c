@@ -45,11 +45,29 @@
 /* Times a bracket may be widened when a final reading moved a crossing. */
 #define FIT_MAX_WIDEN 2
 
+/* A coarse reading, the first look at a scan point, is good to this
+ * fraction of its target (or to the scan tolerance, when looser): enough
+ * to tell on which side of the target a reading far from it lies. */
+#define FIT_COARSE_FRACTION 0.05
+/* The scan stops where three readings in a row, toward the narrow end,
+ * agree within their errors while they lie on one side of the target
+ * and their noise is below this fraction of their distance from it:
+ * narrower lobes read the same (the mirror value). */
+#define FIT_FLAT_MARGIN 0.5
+#define FIT_FLAT_POINTS 3
+/* A specularity whose lobe reading is taken no looser than at this. */
+#define FIT_MIN_SPEC_HINT 1e-3
+/* Loose Brent iterations before the final readings. */
+#define FIT_WARM_ITER 12
+
 /* Abort codes of the Brent callback. */
 #define FIT_ABORT_NONMONO 1
 #define FIT_ABORT_UNDEFINED 2
+/* The warm start found no final answer: solve from the scan's bracket. */
+#define FIT_WARM_MISSED (-100)
 
-enum { STAGE_SCAN = 0, STAGE_FINAL = 1 };
+/* Readings per point: coarse (the scan's first look), scan, final. */
+enum { STAGE_SCAN = 0, STAGE_FINAL = 1, STAGE_COARSE = 2, NSTAGES = 3 };
 
 void
 fit_opts_init(fit_opts *o)
@@ -225,7 +243,11 @@ fit_default_range(const brdf_inst *b, int which, double *lo, double *hi,
 typedef struct fit_point {
 	double u;
 	int valid;
+	int stage;              /* of r */
+	int claimed;            /* not read: the flat end of the scan, read
+	                           as its last reading */
 	meter_reading r;
+	meter_reading low;      /* the level below's reading, when solved */
 	brdf_inst mat;          /* with the lower levels solved */
 } fit_point;
 
@@ -237,8 +259,16 @@ typedef struct fitter {
 	int log[FIT_MAX_FREE];
 	double u_lo[FIT_MAX_FREE], u_hi[FIT_MAX_FREE];
 	double v_lo[FIT_MAX_FREE], v_hi[FIT_MAX_FREE];
-	meter_opts stage_opts[2];
-	double accept[2];       /* Brent's f tolerance per stage */
+	meter_opts stage_opts[FIT_MAX_FREE][NSTAGES];
+	double accept[FIT_MAX_FREE][NSTAGES];   /* Brent's f tolerance */
+	int affine[FIT_MAX_FREE];       /* the specularity, solved directly */
+	int narrow[FIT_MAX_FREE];       /* the end of the range with the
+	                                   narrower lobe: -1 lo, 1 hi, 0 none */
+	double spec_hint[FIT_MAX_FREE]; /* the last solved specularity */
+	meter_reading diffuse[FIT_MAX_FREE][NSTAGES];   /* at s = 0 */
+	int have_diffuse[FIT_MAX_FREE][NSTAGES];
+	double slope[FIT_MAX_FREE];     /* dR/du at the top level's solution
+	                                   from its own readings, or NaN */
 	meter_work w;
 	long evals, readings;
 	/* per level: why the first refused inner solve of its current scan
@@ -264,13 +294,13 @@ qname(const fitter *f, const brdf_inst *b, int L)
 }
 
 static int
-take_reading(fitter *f, int L, const brdf_inst *b, int stage,
+read_with(fitter *f, int L, const brdf_inst *b, const meter_opts *mo,
 	meter_reading *r, err_rec *e)
 {
 	const fit_target *t = &f->t[L];
 	int rc;
 
-	rc = meter_read(t->ins, NULL, b, &f->stage_opts[stage], &f->w, r, e);
+	rc = meter_read(t->ins, NULL, b, mo, &f->w, r, e);
 	if (rc != ERR_OK)
 		return rc;
 	f->evals += r->evals;
@@ -280,8 +310,15 @@ take_reading(fitter *f, int L, const brdf_inst *b, int stage,
 	if (r->status != CUB_CONVERGED || !isfinite(r->value))
 		return err_set(e, ERR_LIMIT, "%s: a reading did not converge "
 			"within %ld model evaluations", t->ins->id,
-			meter_budget(&f->stage_opts[stage]));
+			meter_budget(mo));
 	return ERR_OK;
+}
+
+static int
+take_reading(fitter *f, int L, const brdf_inst *b, int stage,
+	meter_reading *r, err_rec *e)
+{
+	return read_with(f, L, b, &f->stage_opts[L][stage], r, e);
 }
 
 typedef struct level_sol {
@@ -301,6 +338,7 @@ eval_point(fitter *f, int L, const brdf_inst *base, double u, int stage,
 
 	memset(pt, 0, sizeof *pt);
 	pt->u = u;
+	pt->stage = stage;
 	pt->mat = *base;
 	if ((rc = fit_set(&pt->mat, f->which[L], value_of(f, L, u), e)) != ERR_OK)
 		return rc;
@@ -321,6 +359,7 @@ eval_point(fitter *f, int L, const brdf_inst *base, double u, int stage,
 			return rc;
 		}
 		pt->mat = s.p.mat;
+		pt->low = s.p.r;
 	}
 	if ((rc = take_reading(f, L, &pt->mat, stage, &pt->r, e)) != ERR_OK)
 		return rc;
@@ -361,6 +400,243 @@ insert_point(fit_point *pts, int *np, const fit_point *p)
 	pts[i] = *p;
 	(*np)++;
 	return i;
+}
+
+/* Which end of level L's range has the narrower lobe, whose readings
+ * cost most and are flat where the lobe reads as a mirror: compared by
+ * the model's width at the two ends.  *end: -1 lo, 1 hi, 0 neither (the
+ * specularity, linear parameters, the exhaustive scan). */
+static void
+narrow_end(const fitter *f, int L, const brdf_inst *start, int *end)
+{
+	brdf_inst a = *start, b = *start;
+	err_rec e;
+	double wa, wb;
+
+	*end = 0;
+	if (f->o->exhaustive || !f->log[L] ||
+	    fit_set(&a, f->which[L], f->v_lo[L], &e) != ERR_OK ||
+	    fit_set(&b, f->which[L], f->v_hi[L], &e) != ERR_OK)
+		return;
+	wa = a.model->width(a.p);
+	wb = b.model->width(b.p);
+	*end = wa < wb ? -1 : wb < wa ? 1 : 0;
+}
+
+/* ---- the specularity, solved directly ------------------------------------ */
+
+/*
+ * Gloss and haze readings are affine in the specularity s:
+ *     R(s) = D + s (L - D)
+ * with D the reading at s = 0 (the diffuse part alone, the same for the
+ * whole fit) and L at s = 1 (the lobe alone, colourless for plastic), so
+ * the s that meets a target is (t - D) / (L - D), with no search.  R(s)
+ * is good to (1 - s) err(D) + s err(L): L is read to tol / s at the last
+ * solution's s, and again when the new s needs it tighter.
+ */
+static int
+diffuse_reading(fitter *f, int L, const brdf_inst *base, int stage,
+	meter_reading *r, err_rec *e)
+{
+	int rc;
+
+	if (!f->have_diffuse[L][stage]) {
+		brdf_inst d = *base;
+
+		if ((rc = fit_set(&d, FIT_SPEC, 0.0, e)) != ERR_OK ||
+		    (rc = take_reading(f, L, &d, stage, &f->diffuse[L][stage],
+		    e)) != ERR_OK)
+			return rc;
+		f->have_diffuse[L][stage] = 1;
+	}
+	*r = f->diffuse[L][stage];
+	return ERR_OK;
+}
+
+static void held(const fitter *f, int L, const brdf_inst *b, char *buf,
+	size_t cap);
+
+static int
+solve_spec(fitter *f, int L, const brdf_inst *base, int stage,
+	level_sol *sol, err_rec *e)
+{
+	const fit_target *t = &f->t[L];
+	const meter_opts *so = &f->stage_opts[L][stage];
+	meter_reading d, l;
+	brdf_inst lobe = *base;
+	double hint = f->spec_hint[L], slope = 0.0, s = 0.0, err = 0.0;
+	double r_lo, r_hi;
+	char fixed[160];
+	int rc, k;
+
+	if ((rc = diffuse_reading(f, L, base, stage, &d, e)) != ERR_OK ||
+	    (rc = fit_set(&lobe, FIT_SPEC, 1.0, e)) != ERR_OK)
+		return rc;
+	for (k = 0; k < 2; k++) {
+		meter_opts mo = *so;
+
+		mo.abs_tol = so->abs_tol / fmax(hint, FIT_MIN_SPEC_HINT);
+		if ((rc = read_with(f, L, &lobe, &mo, &l, e)) != ERR_OK)
+			return rc;
+		slope = l.value - d.value;
+		s = slope != 0.0 ? (t->value - d.value) / slope : NUM_NAN;
+		err = (1.0 - s) * d.err + s * l.err;
+		if (!(s > hint) || err <= so->abs_tol)
+			break;
+		hint = s;
+	}
+	held(f, L, base, fixed, sizeof fixed);
+	r_lo = d.value + f->v_lo[L] * slope;
+	r_hi = d.value + f->v_hi[L] * slope;
+	if (!(fabs(slope) > FIT_NOISE_FACTOR * (l.err + d.err)))
+		return err_set(e, ERR_INPUT, "%s %g lies where the reading does "
+			"not change with the specularity beyond its error for %s%s: "
+			"specularity from %.4g to %.4g reads %.4g to %.4g",
+			t->ins->title, t->value, base->model->name, fixed,
+			f->v_lo[L], f->v_hi[L], r_lo, r_hi);
+	if (!(s >= f->v_lo[L] && s <= f->v_hi[L]))
+		return err_set(e, ERR_INPUT, "%s %g is out of reach for %s%s: "
+			"specularity from %.4g to %.4g reads %.4g to %.4g",
+			t->ins->title, t->value, base->model->name, fixed,
+			f->v_lo[L], f->v_hi[L], fmin(r_lo, r_hi), fmax(r_lo, r_hi));
+	f->spec_hint[L] = s;
+	memset(&sol->p, 0, sizeof sol->p);
+	sol->p.u = s;
+	sol->p.valid = 1;
+	sol->p.stage = stage;
+	sol->p.mat = *base;
+	if ((rc = fit_set(&sol->p.mat, FIT_SPEC, s, e)) != ERR_OK)
+		return rc;
+	sol->p.r = l;
+	sol->p.r.value = d.value + s * slope;
+	sol->p.r.err = err;
+	sol->p.r.evals = d.evals + l.evals;
+	if (L == f->n - 1)
+		f->slope[L] = slope;
+	return ERR_OK;
+}
+
+/* ---- the scan ------------------------------------------------------------ */
+
+/* Far enough from the target, beyond its noise, to tell its side. */
+static int
+decisive(const fitter *f, int L, const fit_point *p)
+{
+	return fabs(p->r.value - f->t[L].value) >
+		FIT_NOISE_FACTOR * p->r.err + f->accept[L][STAGE_SCAN];
+}
+
+/* The finest angle of an instrument's geometry (radians): the margin
+ * between the source's mirror image and the receptor's edges (half the
+ * difference of their widths), and the gap between the side receptors'
+ * offset and the apertures.  A lobe narrower than this puts its light
+ * where a mirror does but for its faint tails. */
+static double
+finest_angle(const meter_instrument *ins)
+{
+	const meter_geom *g = &ins->geom;
+	double a = NUM_INF;
+	int k;
+
+	for (k = 0; k < 2; k++)
+		a = fmin(a, 0.5 * fabs(g->src[k] - g->rec[k]));
+	if (ins->offset > 0.0)
+		a = fmin(a, fabs(ins->offset - 0.5 * (g->src[0] + g->rec[0])));
+	return a * NUM_DEGREE;
+}
+
+/* The readings q[0..FIT_FLAT_POINTS-1] of lobes finer than the
+ * instrument's geometry agree within their errors and the scan's
+ * resolution, on one side of the target and far from it beside their
+ * noise. */
+static int
+flat_run(const fitter *f, int L, const fit_point *const *q)
+{
+	double t = f->t[L].value, res = f->accept[L][STAGE_SCAN];
+	double fine = finest_angle(f->t[L].ins);
+	int k;
+
+	for (k = 0; k < FIT_FLAT_POINTS; k++) {
+		const fit_point *p = q[k], *prev = q[k > 0 ? k - 1 : 0];
+		double spread = noise(p, q[0]) + res;
+
+		if (!p->valid || !(p->mat.model->width(p->mat.p) <= fine) ||
+		    !decisive(f, L, p) ||
+		    above(p, t) != above(q[0], t) ||
+		    spread > FIT_FLAT_MARGIN * fabs(p->r.value - t) ||
+		    fabs(p->r.value - q[0]->r.value) > spread ||
+		    fabs(p->r.value - prev->r.value) > noise(p, prev) + res)
+			return 0;
+	}
+	return 1;
+}
+
+static double
+grid_u(const fitter *f, int L, int i, int np)
+{
+	/* computed, not accumulated: the last point is exactly u_hi */
+	return i == np - 1 ? f->u_hi[L] : f->u_lo[L] +
+		(f->u_hi[L] - f->u_lo[L]) * (double)i / (double)(np - 1);
+}
+
+/*
+ * Readings at np grid points into pts, from the wide end toward the
+ * narrow one: first coarse, again at the scan tolerance where a coarse
+ * reading does not tell the side of the target.  Where FIT_FLAT_POINTS
+ * readings in a row are flat (flat_run), the rest of the range toward the
+ * narrow end reads the same: its end point is claimed with the last
+ * reading and the points between are dropped (*np shrinks).
+ */
+static int
+scan(fitter *f, int L, const brdf_inst *base, fit_point *pts, int *np,
+	err_rec *e)
+{
+	const fit_point *run[FIT_FLAT_POINTS];
+	int n = *np, step = f->narrow[L] < 0 ? -1 : 1;
+	int first = step > 0 ? 0 : n - 1, k, j, rc, nrun = 0;
+	int stage = f->o->exhaustive ? STAGE_SCAN : STAGE_COARSE;
+
+	for (k = 0; k < n; k++) {
+		int i = first + step * k, end = step > 0 ? n - 1 : 0;
+		fit_point *p = &pts[i];
+
+		rc = eval_point(f, L, base, grid_u(f, L, i, n), stage, p, e);
+		if (rc == ERR_OK && p->valid && stage != STAGE_SCAN &&
+		    !decisive(f, L, p))
+			rc = eval_point(f, L, base, p->u, STAGE_SCAN, p, e);
+		if (rc != ERR_OK)
+			return rc;
+		if (f->narrow[L] == 0)
+			continue;
+		if (!p->valid) {
+			nrun = 0;
+			continue;
+		}
+		if (nrun == FIT_FLAT_POINTS)
+			memmove(run, run + 1, (FIT_FLAT_POINTS - 1) * sizeof run[0]);
+		else
+			nrun++;
+		run[nrun - 1] = p;
+		if (nrun < FIT_FLAT_POINTS || k + 1 >= n || !flat_run(f, L, run))
+			continue;
+		/* claim the narrow end; keep the points read, in order */
+		pts[end] = *p;
+		pts[end].u = grid_u(f, L, end, n);
+		pts[end].claimed = 1;
+		rc = fit_set(&pts[end].mat, f->which[L], value_of(f, L,
+			pts[end].u), e);
+		if (rc != ERR_OK)
+			return rc;
+		if (step > 0) {
+			pts[k + 1] = pts[end];
+		} else {
+			for (j = 0; j <= k; j++)
+				pts[1 + j] = pts[n - 1 - k + j];
+		}
+		*np = k + 2;
+		return ERR_OK;
+	}
+	return ERR_OK;
 }
 
 /* Bisect every edge between a valid and an invalid scan point. */
@@ -561,7 +837,7 @@ locate(fitter *f, int L, const brdf_inst *base, fit_point *pts, int *np,
 			fit_point p;
 
 			if (!pts[i].valid || fabs(pts[i].r.value - t->value) >
-			    FIT_NOISE_FACTOR * pts[i].r.err + f->accept[STAGE_SCAN])
+			    FIT_NOISE_FACTOR * pts[i].r.err + f->accept[L][STAGE_SCAN])
 				continue;
 			rc = eval_point(f, L, base, pts[i].u, STAGE_FINAL, &p, e);
 			if (rc != ERR_OK)
@@ -689,6 +965,125 @@ brent_fn(double u, void *vctx, double *fx)
 	return 0;
 }
 
+/* Brent at stage on [ua, ub] with the readings seeds[0..nseeds-1] known
+ * (of any stage); *best the reading at its answer. */
+static int
+brent_run(brent_ctx *c, int stage, const fit_point *seeds, int nseeds,
+	double ua, double ub, int max_iter, root_result *rr,
+	const fit_point **best)
+{
+	fitter *f = c->f;
+	root_opts ro;
+	int k, rc;
+
+	c->stage = stage;
+	c->np = 0;
+	for (k = 0; k < nseeds; k++)
+		insert_point(c->pts, &c->np, &seeds[k]);
+	root_opts_init(&ro);
+	ro.x_abs = FIT_U_TOL * fmax(1.0, fabs(f->u_hi[c->L] - f->u_lo[c->L]));
+	ro.x_rel = 0.0;
+	ro.f_abs = f->accept[c->L][STAGE_FINAL];
+	ro.max_iter = max_iter;
+	rc = root_brent(brent_fn, c, ua, ub, &ro, rr, c->e);
+	if (rc != ERR_OK && !(rc == ERR_LIMIT && stage != STAGE_FINAL))
+		return rc;
+	return brent_point(c, rr->x, best);
+}
+
+/*
+ * dR/du at best from the readings beside it: the nearest whose
+ * difference from best stands out of their noise, within the step of the
+ * finite differences; NaN when there is none.
+ */
+static double
+slope_at(const fitter *f, int L, const fit_point *pts, int np,
+	const fit_point *best)
+{
+	double step = FIT_DIFF_STEP * (f->log[L] ? 1.0 : f->u_hi[L] - f->u_lo[L]);
+	double slope = NUM_NAN, du_min = NUM_INF;
+	int i;
+
+	for (i = 0; i < np; i++) {
+		const fit_point *q = &pts[i];
+		double du = fabs(q->u - best->u), dr = q->r.value - best->r.value;
+
+		if (q->claimed || du == 0.0 ||
+		    du > 4.0 * step || du >= du_min ||
+		    fabs(dr) < 10.0 * (q->r.err + best->r.err))
+			continue;
+		du_min = du;
+		slope = dr / (q->u - best->u);
+	}
+	return slope;
+}
+
+/*
+ * The final answer from a warm start: Brent on loose readings inside the
+ * scan's bracket [a, b] until they meet the target within the final
+ * acceptance, one final reading there, and Brent at the final tolerance
+ * on what is left of the bracket when that one is not yet close enough.
+ * FIT_WARM_MISSED when the loose readings led astray: the caller solves
+ * from the scan's bracket, all readings final.
+ */
+static int
+warm_solve(fitter *f, int L, const brdf_inst *base, const fit_point *a,
+	const fit_point *b, brent_ctx *c, level_sol *sol, err_rec *e)
+{
+	const fit_target *t = &f->t[L];
+	double acc = f->accept[L][STAGE_FINAL], other;
+	fit_point seeds[2], p0;
+	const fit_point *best, *q;
+	root_result rr;
+	err_rec le;
+	int rc;
+
+	seeds[0] = *a;
+	seeds[1] = *b;
+	err_clear(&le);
+	c->e = &le;
+	rc = brent_run(c, STAGE_SCAN, seeds, 2, a->u, b->u, FIT_WARM_ITER, &rr,
+		&best);
+	c->e = e;
+	if (rc == ERR_NOMEM || rc == ERR_SYSTEM) {
+		*e = le;
+		return rc;
+	}
+	if (rc != ERR_OK)
+		return FIT_WARM_MISSED;
+	if ((rc = eval_point(f, L, base, rr.x, STAGE_FINAL, &p0, e)) != ERR_OK)
+		return rc;
+	if (!p0.valid)
+		return FIT_WARM_MISSED;
+	if (fabs(p0.r.value - t->value) <= acc) {
+		sol->p = p0;
+		if (L == f->n - 1) {
+			insert_point(c->pts, &c->np, &p0);
+			f->slope[L] = slope_at(f, L, c->pts, c->np, &p0);
+		}
+		return ERR_OK;
+	}
+	/* bracket the root with the loose reading across the target */
+	other = rr.x == rr.lo ? rr.hi : rr.lo;
+	if (brent_point(c, other, &q) != ERR_OK ||
+	    above(&p0, t->value) == above(q, t->value))
+		return FIT_WARM_MISSED;
+	seeds[0] = p0;
+	seeds[1] = *q;
+	rc = brent_run(c, STAGE_FINAL, seeds, 2, rr.x, other, f->o->max_iter,
+		&rr, &best);
+	if (rc == ERR_LIMIT)
+		return FIT_WARM_MISSED;
+	if (rc != ERR_OK)
+		return rc;
+	if (best->stage != STAGE_FINAL || fabs(best->r.value - t->value) > acc)
+		return FIT_WARM_MISSED;
+	sol->p = *best;
+	if (L == f->n - 1)
+		f->slope[L] = slope_at(f, L, c->pts, c->np, best);
+	return ERR_OK;
+}
+
 static int
 solve_level(fitter *f, int L, const brdf_inst *base, int stage,
 	level_sol *sol, err_rec *e)
@@ -699,9 +1094,11 @@ solve_level(fitter *f, int L, const brdf_inst *base, int stage,
 	root_opts ro;
 	root_result rr;
 	const fit_point *pa, *pb, *best;
-	int np, i, at, rc, widen;
+	int np, at, rc, widen, i;
 	double span = f->u_hi[L] - f->u_lo[L], ua, ub;
 
+	if (f->affine[L])
+		return solve_spec(f, L, base, stage, sol, e);
 	pts = malloc(FIT_MAX_POINTS * sizeof *pts);
 	c = malloc(sizeof *c);
 	if (pts == NULL || c == NULL) {
@@ -720,14 +1117,8 @@ solve_level(fitter *f, int L, const brdf_inst *base, int stage,
 	if (np > FIT_MAX_POINTS / 2)
 		np = FIT_MAX_POINTS / 2;
 	f->have_inner_err[L] = 0;
-	for (i = 0; i < np; i++) {
-		/* computed, not accumulated: the last point is exactly u_hi */
-		double u = i == np - 1 ? f->u_hi[L] :
-			f->u_lo[L] + span * (double)i / (double)(np - 1);
-
-		if ((rc = eval_point(f, L, base, u, STAGE_SCAN, &pts[i], e)) != ERR_OK)
-			goto done;
-	}
+	if ((rc = scan(f, L, base, pts, &np, e)) != ERR_OK)
+		goto done;
 	if ((rc = locate(f, L, base, pts, &np, stage, &at, e)) != ERR_OK)
 		goto done;
 
@@ -740,6 +1131,27 @@ solve_level(fitter *f, int L, const brdf_inst *base, int stage,
 	c->dir = step_dir(&pts[at], &pts[at + 1]);
 	if (c->dir == 0)        /* scan-stage solve on a flat step */
 		c->dir = pts[at + 1].r.value >= pts[at].r.value ? 1 : -1;
+	if (stage == STAGE_FINAL && !f->o->exhaustive) {
+		rc = warm_solve(f, L, base, &pts[at], &pts[at + 1], c, sol, e);
+		if (rc != FIT_WARM_MISSED)
+			goto brent_failed;
+		/* from the scan's bracket, read again at the final tolerance */
+		memset(c, 0, sizeof *c);
+		c->f = f;
+		c->L = L;
+		c->stage = stage;
+		c->base = base;
+		c->e = e;
+		c->dir = step_dir(&pts[at], &pts[at + 1]);
+		if (c->dir == 0)
+			c->dir = pts[at + 1].r.value >= pts[at].r.value ? 1 : -1;
+	} else if (!f->o->exhaustive) {
+		/* the scan's readings are good enough for this stage */
+		for (i = at; i <= at + 1; i++)
+			if (f->stage_opts[L][pts[i].stage].abs_tol <=
+			    f->stage_opts[L][stage].abs_tol)
+				insert_point(c->pts, &c->np, &pts[i]);
+	}
 	/* ends at this stage; widen when the closer look moved the crossing */
 	ua = pts[at].u;
 	ub = pts[at + 1].u;
@@ -751,8 +1163,8 @@ solve_level(fitter *f, int L, const brdf_inst *base, int stage,
 			goto brent_failed;
 		sa = above(pa, t->value);
 		sb = above(pb, t->value);
-		if (sa != sb || fabs(pa->r.value - t->value) <= f->accept[stage] ||
-		    fabs(pb->r.value - t->value) <= f->accept[stage])
+		if (sa != sb || fabs(pa->r.value - t->value) <= f->accept[L][stage] ||
+		    fabs(pb->r.value - t->value) <= f->accept[L][stage])
 			break;
 		/* both on one side: step outward where the target lies */
 		for (ia = 0; ia < np && pts[ia].u != ua; ia++)
@@ -779,7 +1191,7 @@ solve_level(fitter *f, int L, const brdf_inst *base, int stage,
 	root_opts_init(&ro);
 	ro.x_abs = FIT_U_TOL * fmax(1.0, fabs(span));
 	ro.x_rel = 0.0;
-	ro.f_abs = f->accept[stage];
+	ro.f_abs = f->accept[L][stage];
 	ro.max_iter = f->o->max_iter;
 	rc = root_brent(brent_fn, c, ua, ub, &ro, &rr, e);
 	if (rc != ERR_OK)
@@ -787,7 +1199,7 @@ solve_level(fitter *f, int L, const brdf_inst *base, int stage,
 	if ((rc = brent_point(c, rr.x, &best)) != ERR_OK)
 		goto brent_failed;
 	if (fabs(best->r.value - t->value) >
-	    f->accept[stage] + FIT_NOISE_FACTOR * best->r.err) {
+	    f->accept[L][stage] + FIT_NOISE_FACTOR * best->r.err) {
 		rc = err_set(e, ERR_INPUT, "%s %g: the reading jumps across the "
 			"target at %s = %.6g (%.6g to %.6g)", t->ins->title,
 			t->value, qname(f, base, L), value_of(f, L, rr.x),
@@ -795,10 +1207,14 @@ solve_level(fitter *f, int L, const brdf_inst *base, int stage,
 		goto done;
 	}
 	sol->p = *best;
+	if (L == f->n - 1)
+		f->slope[L] = slope_at(f, L, c->pts, c->np, best);
 	rc = ERR_OK;
 	goto done;
 brent_failed:
-	if (rc == FIT_ABORT_NONMONO || rc == FIT_ABORT_UNDEFINED)
+	if (rc == ERR_OK)
+		;
+	else if (rc == FIT_ABORT_NONMONO || rc == FIT_ABORT_UNDEFINED)
 		rc = ERR_INPUT;
 	else if (rc > 0)
 		rc = err_set(e, ERR_INPUT, "fit aborted (%d)", rc);
@@ -882,6 +1298,11 @@ uncertainties(fitter *f, fit_result *res, err_rec *e)
 		double h = FIT_DIFF_STEP * (f->log[j] ? 1.0 :
 			f->u_hi[j] - f->u_lo[j]);
 
+		if (n == 1 && isfinite(f->slope[0])) {
+			/* the slope the solve measured */
+			jac[0][0] = f->slope[0];
+			continue;
+		}
 		if (u + h > f->u_hi[j])
 			h = -h;
 		if ((rc = readings_at(f, &res->material, j, u + h, y1, e)) != ERR_OK)
@@ -979,15 +1400,30 @@ fit_solve(const brdf_inst *start, const fit_target *t, int n,
 		f->u_lo[k] = f->log[k] ? log(lo) : lo;
 		f->u_hi[k] = f->log[k] ? log(hi) : hi;
 	}
-	for (k = 0; k < 2; k++) {
-		f->stage_opts[k] = o->meter;
-		/* the absolute tolerance governs; relative only as a floor */
-		f->stage_opts[k].rel_tol = 1e-9;
+	for (k = 0; k < n; k++) {
+		meter_opts *so = f->stage_opts[k];
+		int st;
+
+		for (st = 0; st < NSTAGES; st++) {
+			so[st] = o->meter;
+			/* the absolute tolerance governs; relative only as a
+			 * floor */
+			so[st].rel_tol = 1e-9;
+		}
+		so[STAGE_SCAN].abs_tol = fmax(o->scan_tol, o->tol);
+		so[STAGE_FINAL].abs_tol = FIT_FINAL_FRACTION * o->tol;
+		so[STAGE_COARSE].abs_tol = o->exhaustive ? so[STAGE_SCAN].abs_tol :
+			fmax(so[STAGE_SCAN].abs_tol, FIT_COARSE_FRACTION *
+			fabs(t[k].value));
+		f->accept[k][STAGE_SCAN] = 2.0 * so[STAGE_SCAN].abs_tol;
+		f->accept[k][STAGE_COARSE] = 2.0 * so[STAGE_COARSE].abs_tol;
+		f->accept[k][STAGE_FINAL] = FIT_ACCEPT_FRACTION * o->tol;
+		f->affine[k] = !o->exhaustive && which[k] == FIT_SPEC &&
+			t[k].ins->kind != METER_DOI;
+		f->spec_hint[k] = 1.0;
+		f->slope[k] = NUM_NAN;
+		narrow_end(f, k, start, &f->narrow[k]);
 	}
-	f->stage_opts[STAGE_SCAN].abs_tol = fmax(o->scan_tol, o->tol);
-	f->stage_opts[STAGE_FINAL].abs_tol = FIT_FINAL_FRACTION * o->tol;
-	f->accept[STAGE_SCAN] = 2.0 * f->stage_opts[STAGE_SCAN].abs_tol;
-	f->accept[STAGE_FINAL] = FIT_ACCEPT_FRACTION * o->tol;
 	meter_work_init(&f->w);
 
 	rc = solve_level(f, n - 1, start, STAGE_FINAL, &sol, e);
@@ -1000,12 +1436,8 @@ fit_solve(const brdf_inst *start, const fit_target *t, int n,
 		res->value[k] = fit_get(&res->material, which[k]);
 	}
 	res->reading[n - 1] = sol.p.r;
-	for (k = 0; k < n - 1; k++) {
-		rc = take_reading(f, k, &res->material, STAGE_FINAL,
-			&res->reading[k], e);
-		if (rc != ERR_OK)
-			goto out_work;
-	}
+	if (n == 2)             /* the level below's, solved at the answer */
+		res->reading[0] = sol.p.low;
 	rc = uncertainties(f, res, e);
 out_work:
 	res->evals = f->evals;

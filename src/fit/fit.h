@@ -9,15 +9,28 @@
  *
  * One free quantity x: the reading R(x) is first sampled at scan points
  * spread over x's search range in its natural scale (log for parameters
- * with brdf_param.log_scale) at a loose meter tolerance.  The target must
- * be crossed on exactly one stretch where the samples are monotone beyond
- * their error estimates.  Brent's method (base/root.h) then closes in on
- * the crossing at the final tolerance, and every reading it takes is
- * checked against the monotone trend of the others.  Two free quantities:
- * the same search over x2 for target 2, where every evaluation first
- * solves x1 for target 1 (nested one-dimensional fits).  Where target 1
- * cannot be met, x2 is outside the feasible range; its edges are located
- * by bisection when the target lies beyond the scan points.
+ * with brdf_param.log_scale).  The target must be crossed on exactly one
+ * stretch where the samples are monotone beyond their error estimates.
+ * The scan reads from the wide-lobe end, where readings are cheap, toward
+ * the narrow one: each point first coarsely (to 5 % of the target), again
+ * at the scan tolerance where that does not tell the side of the target.
+ * Where three readings in a row of lobes finer than the instrument's
+ * geometry agree within their errors, far from the target, the rest of
+ * the range toward the narrow end reads the same (a mirror's value) and
+ * is not read.  Brent's method (base/root.h) then closes in on the
+ * crossing with loose readings, and a final reading there is accepted or
+ * closed in on once more at the final tolerance; every reading is checked
+ * against the monotone trend of the others.  The specularity s needs no
+ * search where the reading is gloss or haze: those are affine in s,
+ * R(s) = D + s (L - D) with D the reading of the diffuse part alone and
+ * L that of the lobe alone, so s = (t - D) / (L - D) from two readings.
+ * Two free quantities: the same search over x2 for target 2, where every
+ * evaluation first solves x1 for target 1 (nested one-dimensional fits).
+ * Where target 1 cannot be met, x2 is outside the feasible range; its
+ * edges are located by bisection when the target lies beyond the scan
+ * points.  fit_opts.exhaustive reads every scan point at the scan
+ * tolerance, searches s like any quantity and takes every Brent reading
+ * at the final tolerance: the reference the default is tested against.
  *
  * Tolerances: the final readings are integrated to tol / 10 and accepted
  * when within tol / 2 of the target.  How well a reading good to tol
@@ -66,6 +79,10 @@ typedef struct fit_opts {
 	double lo[FIT_MAX_FREE], hi[FIT_MAX_FREE];  /* search ranges; NaN:
 	                           fit_default_range */
 	int max_iter;           /* Brent iterations per solve (60) */
+	int exhaustive;         /* 1: every scan point read at scan_tol, the
+	                           specularity searched like any quantity, all
+	                           Brent readings final: the reference the
+	                           cheaper default is tested against (0) */
 } fit_opts;
 
 typedef struct fit_result {

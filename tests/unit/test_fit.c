@@ -412,6 +412,191 @@ test_default_ranges(void **state)
 	}
 }
 
+/* A fit with the exhaustive reference path and with the default. */
+static int
+both(const brdf_inst *b, const fit_target *t, int n, const int *which,
+	const fit_opts *o, fit_result *fast, fit_result *slow, err_rec *ef,
+	err_rec *es)
+{
+	fit_opts x = *o;
+	int rf, rs;
+
+	err_clear(ef);
+	err_clear(es);
+	rf = fit_solve(b, t, n, which, o, fast, ef);
+	x.exhaustive = 1;
+	rs = fit_solve(b, t, n, which, &x, slow, es);
+	assert_int_equal(rf, rs);
+	return rf;
+}
+
+/*
+ * The default (coarse readings first, the flat narrow end claimed, the
+ * specularity solved directly, a warm start) against the exhaustive path
+ * (every scan point at the scan tolerance, the specularity searched, all
+ * Brent readings final): the same answers within their uncertainties for
+ * fewer evaluations, and the meter's reading at the answer on target.
+ */
+static void
+test_exhaustive_agrees(void **state)
+{
+	static const struct {
+		const char *model;
+		double spec;
+		const char *ins[2];
+		double value[2];
+		const char *q[2];
+	} cases[] = {
+		{ "ward-gmd", 0.05, { "d523-20", NULL }, { 80, 0 },
+		  { "rough", NULL } },
+		{ "phong", 0.05, { "d523-60", NULL }, { 21.64, 0 },
+		  { "rough", NULL } },
+		{ "ggx", 1.0, { "e430-30", NULL }, { 40, 0 }, { "rough", NULL } },
+		{ "ward-gmd", 0.05, { "d523-60", NULL }, { 30, 0 },
+		  { "spec", NULL } },
+		{ "ward-gmd", 0.05, { "d523-20", "e430-20" }, { 100, 60 },
+		  { "spec", "rough" } },
+		{ "phong", 0.05, { "d523-20", "d523-60" }, { 40, 70 },
+		  { "spec", "rough" } },
+	};
+	size_t i;
+
+	(void)state;
+	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		brdf_inst b = material(cases[i].model);
+		fit_target t[2];
+		int which[2], n = cases[i].ins[1] != NULL ? 2 : 1, k;
+		fit_opts o;
+		fit_result fast, slow;
+		err_rec ef, es;
+
+		b.spec = cases[i].spec;
+		for (k = 0; k < n; k++) {
+			t[k].ins = meter_instrument_find(cases[i].ins[k]);
+			t[k].value = cases[i].value[k];
+			assert_int_equal(fit_quantity_find(b.model, cases[i].q[k],
+				&which[k], &ef), ERR_OK);
+		}
+		loose(&o);
+		if (both(&b, t, n, which, &o, &fast, &slow, &ef, &es) != ERR_OK)
+			fail_msg("%s: %s / %s", cases[i].model, ef.msg, es.msg);
+		for (k = 0; k < n; k++) {
+			double d = fabs(fast.value[k] - slow.value[k]);
+
+			if (!(d <= fast.uncert[k] + slow.uncert[k]))
+				fail_msg("case %zu %s: %.9g against %.9g (+- %g, %g)",
+					i, cases[i].q[k], fast.value[k], slow.value[k],
+					fast.uncert[k], slow.uncert[k]);
+			/* the uncertainties agree in size */
+			assert_true(fast.uncert[k] < 2.0 * slow.uncert[k] &&
+				slow.uncert[k] < 2.0 * fast.uncert[k]);
+			/* the meter, asked afresh, reads the target there */
+			assert_close(reading_of(&fast.material, t[k].ins),
+				t[k].value, 0.5 * TOL + TOL / 20.0, 0);
+		}
+		if (!(fast.evals < slow.evals))
+			fail_msg("case %zu: %ld evaluations, exhaustively %ld", i,
+				fast.evals, slow.evals);
+	}
+}
+
+/* Both paths refuse what the readings do not determine, for the same
+ * reason. */
+static void
+test_exhaustive_refusals(void **state)
+{
+	static const struct {
+		const char *ins;
+		double spec, value;
+		const char *why[2];     /* either */
+	} cases[] = {
+		{ "d523-20", 0.04, 95, { "needs specularity >= ", NULL } },
+		{ "e430-h2", 0.05, 1.5, { "reached at more than one", NULL } },
+		{ "d523-20", 0.05, 102.4476, { "does not change with alpha_x",
+		  "hardly changes with alpha_x" } },
+		{ "d523-20", 0.05, 0.1, { "with any specularity", NULL } },
+	};
+	size_t i;
+
+	(void)state;
+	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		brdf_inst b = material("ward-gmd");
+		fit_target t = { meter_instrument_find(cases[i].ins),
+			cases[i].value };
+		int which = 0, k;
+		fit_opts o;
+		fit_result fast, slow;
+		err_rec ef, es;
+
+		b.spec = cases[i].spec;
+		loose(&o);
+		assert_int_equal(both(&b, &t, 1, &which, &o, &fast, &slow, &ef,
+			&es), ERR_INPUT);
+		for (k = 0; k < 2; k++) {
+			const char *msg = k == 0 ? ef.msg : es.msg;
+
+			if (strstr(msg, cases[i].why[0]) == NULL &&
+			    (cases[i].why[1] == NULL ||
+			    strstr(msg, cases[i].why[1]) == NULL))
+				fail_msg("case %zu (%s): %s", i, k == 0 ? "default" :
+					"exhaustive", msg);
+		}
+	}
+}
+
+/*
+ * What the default path assumes, checked on the meter: a reading is
+ * affine in the specularity (three readings on a line within their
+ * errors), and the flat narrow end of a scan reads the mirror value:
+ * the readings at the end of the default range and a decade wider
+ * agree within their errors.
+ */
+static void
+test_assumptions(void **state)
+{
+	static const char *const ins[] = { "d523-20", "d523-60", "e430-20",
+		"d4039" };
+	brdf_inst b = material("ward-gmd");
+	meter_opts mo;
+	meter_work w;
+	meter_reading r[3];
+	double lo, hi;
+	size_t i;
+	int k;
+	err_rec e;
+
+	(void)state;
+	meter_opts_init(&mo);
+	mo.abs_tol = 1e-4;
+	meter_work_init(&w);
+	assert_int_equal(fit_set(&b, 0, 0.02, &e), ERR_OK);
+	for (i = 0; i < sizeof ins / sizeof ins[0]; i++) {
+		const meter_instrument *m = meter_instrument_find(ins[i]);
+
+		for (k = 0; k < 3; k++) {
+			b.spec = 0.5 * k;
+			assert_int_equal(meter_read(m, NULL, &b, &mo, &w, &r[k], &e),
+				ERR_OK);
+		}
+		assert_close(r[1].value, 0.5 * (r[0].value + r[2].value),
+			r[0].err + r[1].err + r[2].err, 0);
+	}
+	b = material("ward-gmd");
+	assert_int_equal(fit_default_range(&b, 0, &lo, &hi, &e), ERR_OK);
+	for (i = 0; i < 2; i++) {
+		const meter_instrument *m = meter_instrument_find(ins[i]);
+
+		for (k = 0; k < 2; k++) {
+			assert_int_equal(fit_set(&b, 0, lo * (k ? 10.0 : 1.0), &e),
+				ERR_OK);
+			assert_int_equal(meter_read(m, NULL, &b, &mo, &w, &r[k], &e),
+				ERR_OK);
+		}
+		assert_close(r[0].value, r[1].value, r[0].err + r[1].err, 0);
+	}
+	meter_work_free(&w);
+}
+
 int
 main(void)
 {
@@ -424,6 +609,9 @@ main(void)
 		cmocka_unit_test(test_ambiguous_and_flat),
 		cmocka_unit_test(test_hidden_turn),
 		cmocka_unit_test(test_bad_problems),
+		cmocka_unit_test(test_exhaustive_agrees),
+		cmocka_unit_test(test_exhaustive_refusals),
+		cmocka_unit_test(test_assumptions),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
