@@ -1418,7 +1418,8 @@ fit_solve(const brdf_inst *start, const fit_target *t, int n,
 		f->accept[k][STAGE_SCAN] = 2.0 * so[STAGE_SCAN].abs_tol;
 		f->accept[k][STAGE_COARSE] = 2.0 * so[STAGE_COARSE].abs_tol;
 		f->accept[k][STAGE_FINAL] = FIT_ACCEPT_FRACTION * o->tol;
-		f->affine[k] = !o->exhaustive && which[k] == FIT_SPEC &&
+		/* the innermost level only: nothing is solved inside it */
+		f->affine[k] = !o->exhaustive && k == 0 && which[k] == FIT_SPEC &&
 			t[k].ins->kind != METER_DOI;
 		f->spec_hint[k] = 1.0;
 		f->slope[k] = NUM_NAN;

@@ -55,6 +55,12 @@ near "$(col "$tmp/two.tsv" G60)" "$(meter d523-60 -s "$s" -r "$a")" 0.002 \
 glossfit -t d523-20 100 -t e430-20 60 -fit spec,rough >"$tmp/two2.tsv" ||
 	fail "-fit spec,rough"
 near "$(col "$tmp/two2.tsv" alpha_x)" "$a" 1e-6 "-fit spec,rough"
+# nested the other way round (the roughness inside): the same answer
+# within the uncertainties
+glossfit -t d523-20 100 -t e430-20 60 -fit rough,spec >"$tmp/two3.tsv" ||
+	fail "-fit rough,spec"
+near "$(col "$tmp/two3.tsv" alpha_x)" "$a" 2e-5 "-fit rough,spec: alpha_x"
+near "$(col "$tmp/two3.tsv" spec)" "$s" 2e-4 "-fit rough,spec: spec"
 
 # ---- cross-model equivalence ------------------------------------------------
 g60=$(meter d523-60 -m ward-gmd -r 0.05)
