@@ -965,6 +965,23 @@ brent_fn(double u, void *vctx, double *fx)
 	return 0;
 }
 
+/* A Brent context for level L at stage on the scan's step from a[0] to
+ * a[1], with no readings yet. */
+static void
+brent_init(brent_ctx *c, fitter *f, int L, const brdf_inst *base, int stage,
+	const fit_point *a, err_rec *e)
+{
+	memset(c, 0, sizeof *c);
+	c->f = f;
+	c->L = L;
+	c->stage = stage;
+	c->base = base;
+	c->e = e;
+	c->dir = step_dir(&a[0], &a[1]);
+	if (c->dir == 0)        /* scan-stage solve on a flat step */
+		c->dir = a[1].r.value >= a[0].r.value ? 1 : -1;
+}
+
 /* Brent at stage on [ua, ub] with the readings seeds[0..nseeds-1] known
  * (of any stage); *best the reading at its answer. */
 static int
@@ -1122,29 +1139,13 @@ solve_level(fitter *f, int L, const brdf_inst *base, int stage,
 	if ((rc = locate(f, L, base, pts, &np, stage, &at, e)) != ERR_OK)
 		goto done;
 
-	memset(c, 0, sizeof *c);
-	c->f = f;
-	c->L = L;
-	c->stage = stage;
-	c->base = base;
-	c->e = e;
-	c->dir = step_dir(&pts[at], &pts[at + 1]);
-	if (c->dir == 0)        /* scan-stage solve on a flat step */
-		c->dir = pts[at + 1].r.value >= pts[at].r.value ? 1 : -1;
+	brent_init(c, f, L, base, stage, &pts[at], e);
 	if (stage == STAGE_FINAL && !f->o->exhaustive) {
 		rc = warm_solve(f, L, base, &pts[at], &pts[at + 1], c, sol, e);
 		if (rc != FIT_WARM_MISSED)
 			goto brent_failed;
 		/* from the scan's bracket, read again at the final tolerance */
-		memset(c, 0, sizeof *c);
-		c->f = f;
-		c->L = L;
-		c->stage = stage;
-		c->base = base;
-		c->e = e;
-		c->dir = step_dir(&pts[at], &pts[at + 1]);
-		if (c->dir == 0)
-			c->dir = pts[at + 1].r.value >= pts[at].r.value ? 1 : -1;
+		brent_init(c, f, L, base, stage, &pts[at], e);
 	} else if (!f->o->exhaustive) {
 		/* the scan's readings are good enough for this stage */
 		for (i = at; i <= at + 1; i++)
