@@ -252,6 +252,17 @@ typedef struct fit_request {
 	int nreport;
 } fit_request;
 
+/* Add a target to rq: instrument id (in any case) reading value (text);
+ * what names the option in messages.  ERR_INPUT for an unknown
+ * instrument, a value that is not a number, or a target too many. */
+int fit_request_target(fit_request *rq, const char *what, const char *id,
+	const char *value, err_rec *e);
+
+/* Add a search range to rq: quantity q (as fit_plan_range) from lo to hi
+ * (text). */
+int fit_request_range(fit_request *rq, const char *what, const char *q,
+	const char *lo, const char *hi, err_rec *e);
+
 /*
  * The plan of rq for start (fit_plan_make), the targets (like: the
  * reference's readings, fit_targets_like), the ranges, the solve when

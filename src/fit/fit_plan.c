@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "base/num.h"
+#include "base/parse.h"
 
 static const char *
 quantities(int n)
@@ -156,6 +157,40 @@ fit_report(const brdf_inst *b, const meter_instrument *const *ins, int n,
 	}
 	meter_work_free(&w);
 	return rc;
+}
+
+int
+fit_request_target(fit_request *rq, const char *what, const char *id,
+	const char *value, err_rec *e)
+{
+	const meter_instrument *m = meter_instrument_find(id);
+
+	if (m == NULL)
+		return err_set(e, ERR_INPUT, "%s: unknown instrument '%s' (try "
+			"-list)", what, id);
+	if (rq->nt == FIT_MAX_FREE)
+		return err_set(e, ERR_INPUT, "at most %d targets", FIT_MAX_FREE);
+	rq->t[rq->nt].ins = m;
+	return parse_real(value, what, -1e9, 1e9, &rq->t[rq->nt++].value, e);
+}
+
+int
+fit_request_range(fit_request *rq, const char *what, const char *q,
+	const char *lo, const char *hi, err_rec *e)
+{
+	int rc;
+
+	if (rq->nrange == FIT_MAX_FREE)
+		return err_set(e, ERR_INPUT, "at most %d %s options",
+			FIT_MAX_FREE, what);
+	rq->range_q[rq->nrange] = q;
+	if ((rc = parse_real(lo, what, -1e300, 1e300,
+	    &rq->range[rq->nrange][0], e)) != ERR_OK ||
+	    (rc = parse_real(hi, what, -1e300, 1e300,
+	    &rq->range[rq->nrange][1], e)) != ERR_OK)
+		return rc;
+	rq->nrange++;
+	return ERR_OK;
 }
 
 int

@@ -33,37 +33,14 @@ typedef struct options {
 static int
 opt_target(const tool_opt *o, char **arg, err_rec *e)
 {
-	options *op = o->dest;
-	const meter_instrument *m = meter_instrument_find(arg[1]);
-
-	if (m == NULL)
-		return err_set(e, ERR_INPUT, "-t: unknown instrument '%s' (try "
-		    "-list)", arg[1]);
-	if (op->rq.nt == FIT_MAX_FREE)
-		return err_set(e, ERR_INPUT, "at most %d targets", FIT_MAX_FREE);
-	op->rq.t[op->rq.nt].ins = m;
-	return parse_real(arg[2], arg[0], -1e9, 1e9, &op->rq.t[op->rq.nt++].value,
-	    e);
+	return fit_request_target(o->dest, arg[0], arg[1], arg[2], e);
 }
 
 /* -range q lo hi */
 static int
 opt_range(const tool_opt *o, char **arg, err_rec *e)
 {
-	fit_request *rq = o->dest;
-	int rc;
-
-	if (rq->nrange == FIT_MAX_FREE)
-		return err_set(e, ERR_INPUT, "at most %d -range options",
-		    FIT_MAX_FREE);
-	rq->range_q[rq->nrange] = arg[1];
-	if ((rc = parse_real(arg[2], arg[0], -1e300, 1e300,
-	    &rq->range[rq->nrange][0], e)) != ERR_OK ||
-	    (rc = parse_real(arg[3], arg[0], -1e300, 1e300,
-	    &rq->range[rq->nrange][1], e)) != ERR_OK)
-		return rc;
-	rq->nrange++;
-	return ERR_OK;
+	return fit_request_range(o->dest, arg[0], arg[1], arg[2], arg[3], e);
 }
 
 /* -u ux uy uz: a direction, so not 0 */
@@ -105,7 +82,7 @@ parse_args(int argc, char **argv, options *op)
 	const int weight_values[] = { BRDF_WEIGHT_SRGB, BRDF_WEIGHT_RADIANCE };
 	tool_opt mat[TOOL_MATERIAL_OPTS + 1], opts[] = {
 		{ .name = "-t", .kind = TOOL_CALL, .nval = 2, .fn = opt_target,
-		  .dest = op, .metavar = "id value", .help = "A target: the "
+		  .dest = &op->rq, .metavar = "id value", .help = "A target: the "
 		  "reading of instrument id (repeatable)." },
 		{ .name = "-fit", .kind = TOOL_STRING, .dest = &op->rq.fit_list,
 		  .metavar = "q,...", .help = "The quantities to solve for "
@@ -148,8 +125,9 @@ parse_args(int argc, char **argv, options *op)
 		  .metavar = "name", .help = "The material's name (default "
 		  "material)." },
 		{ .name = "-u", .kind = TOOL_CALL, .nval = 3, .numbers = 1,
-		  .fn = opt_u, .dest = op->u, .metavar = "ux uy uz", .help = "The u direction "
-		  "of an anisotropic material (default 1 0 0)." },
+		  .fn = opt_u, .dest = op->u, .metavar = "ux uy uz",
+		  .help = "The u direction of an anisotropic material (default 1 "
+		  "0 0)." },
 		{ .name = "-regions", .kind = TOOL_STRING, .dest = &op->regions,
 		  .metavar = "file", .help = "Write the outer integration regions "
 		  "of the first reported reading." },
