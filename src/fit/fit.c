@@ -49,12 +49,12 @@
  * fraction of its target (or to the scan tolerance, when looser): enough
  * to tell on which side of the target a reading far from it lies. */
 #define FIT_COARSE_FRACTION 0.05
-/* The scan stops where three readings in a row, toward the narrow end,
- * agree within their errors while they lie on one side of the target
- * and their noise is below this fraction of their distance from it:
- * narrower lobes read the same (the mirror value). */
+/* The scan leaves out the lobes between two of its readings, both finer
+ * than the instrument's geometry, that lie on one side of the target with
+ * their noise below this fraction of their distance from it: as such a
+ * lobe narrows it only gathers or sheds its faint tails, so the readings
+ * between lie between those two. */
 #define FIT_FLAT_MARGIN 0.5
-#define FIT_FLAT_POINTS 3
 /* A specularity whose lobe reading is taken no looser than at this. */
 #define FIT_MIN_SPEC_HINT 1e-3
 /* Loose Brent iterations before the final readings. */
@@ -244,8 +244,6 @@ typedef struct fit_point {
 	double u;
 	int valid;
 	int stage;              /* of r */
-	int claimed;            /* not read: the flat end of the scan, read
-	                           as its last reading */
 	meter_reading r;
 	meter_reading low;      /* the level below's reading, when solved */
 	brdf_inst mat;          /* with the lower levels solved */
@@ -414,7 +412,12 @@ narrow_end(const fitter *f, int L, const brdf_inst *start, int *end)
 	double wa, wb;
 
 	*end = 0;
+	/* a haze index is a difference of gloss readings at two angles,
+	 * which need not be monotone where each is; a tilt moves the
+	 * source's image off the centre of the receptor */
 	if (f->o->exhaustive || !f->log[L] ||
+	    f->t[L].ins->kind == METER_HAZE_INDEX ||
+	    f->t[L].ins->geom.tilt != 0.0 ||
 	    fit_set(&a, f->which[L], f->v_lo[L], &e) != ERR_OK ||
 	    fit_set(&b, f->which[L], f->v_hi[L], &e) != ERR_OK)
 		return;
@@ -545,30 +548,20 @@ finest_angle(const meter_instrument *ins)
 	return a * NUM_DEGREE;
 }
 
-/* The readings q[0..FIT_FLAT_POINTS-1] of lobes finer than the
- * instrument's geometry agree within their errors and the scan's
- * resolution, on one side of the target and far from it beside their
- * noise. */
+/* Readings p and q of lobes finer than the instrument's geometry lie on
+ * one side of the target, far from it beside their noise. */
 static int
-flat_run(const fitter *f, int L, const fit_point *const *q)
+beyond_fine(const fitter *f, int L, const fit_point *p, const fit_point *q)
 {
-	double t = f->t[L].value, res = f->accept[L][STAGE_SCAN];
+	double t = f->t[L].value, spread = noise(p, q) + f->accept[L][STAGE_SCAN];
 	double fine = finest_angle(f->t[L].ins);
-	int k;
 
-	for (k = 0; k < FIT_FLAT_POINTS; k++) {
-		const fit_point *p = q[k], *prev = q[k > 0 ? k - 1 : 0];
-		double spread = noise(p, q[0]) + res;
-
-		if (!p->valid || !(p->mat.model->width(p->mat.p) <= fine) ||
-		    !decisive(f, L, p) ||
-		    above(p, t) != above(q[0], t) ||
-		    spread > FIT_FLAT_MARGIN * fabs(p->r.value - t) ||
-		    fabs(p->r.value - q[0]->r.value) > spread ||
-		    fabs(p->r.value - prev->r.value) > noise(p, prev) + res)
-			return 0;
-	}
-	return 1;
+	return p->valid && q->valid && decisive(f, L, p) && decisive(f, L, q) &&
+		p->mat.model->width(p->mat.p) <= fine &&
+		q->mat.model->width(q->mat.p) <= fine &&
+		above(p, t) == above(q, t) &&
+		spread <= FIT_FLAT_MARGIN * fmin(fabs(p->r.value - t),
+		fabs(q->r.value - t));
 }
 
 static double
@@ -579,59 +572,66 @@ grid_u(const fitter *f, int L, int i, int np)
 		(f->u_hi[L] - f->u_lo[L]) * (double)i / (double)(np - 1);
 }
 
+/* A scan point: coarse first, again at the scan tolerance where the
+ * coarse reading does not tell the side of the target. */
+static int
+scan_point(fitter *f, int L, const brdf_inst *base, double u, fit_point *p,
+	err_rec *e)
+{
+	int stage = f->o->exhaustive ? STAGE_SCAN : STAGE_COARSE;
+	int rc = eval_point(f, L, base, u, stage, p, e);
+
+	if (rc == ERR_OK && p->valid && stage != STAGE_SCAN && !decisive(f, L, p))
+		rc = eval_point(f, L, base, u, STAGE_SCAN, p, e);
+	return rc;
+}
+
 /*
  * Readings at np grid points into pts, from the wide end toward the
- * narrow one: first coarse, again at the scan tolerance where a coarse
- * reading does not tell the side of the target.  Where FIT_FLAT_POINTS
- * readings in a row are flat (flat_run), the rest of the range toward the
- * narrow end reads the same: its end point is claimed with the last
- * reading and the points between are dropped (*np shrinks).
+ * narrow one (scan_point).  Once a lobe is finer than the instrument's
+ * geometry, the reading at the narrow end is taken too; where the two lie
+ * on one side of the target (beyond_fine), the readings between lie
+ * between them -- a narrowing lobe finer than the apertures only gathers
+ * or sheds its faint tails -- and are not taken (*np shrinks).
  */
 static int
 scan(fitter *f, int L, const brdf_inst *base, fit_point *pts, int *np,
 	err_rec *e)
 {
-	const fit_point *run[FIT_FLAT_POINTS];
 	int n = *np, step = f->narrow[L] < 0 ? -1 : 1;
-	int first = step > 0 ? 0 : n - 1, k, j, rc, nrun = 0;
-	int stage = f->o->exhaustive ? STAGE_SCAN : STAGE_COARSE;
+	int first = step > 0 ? 0 : n - 1, end = step > 0 ? n - 1 : 0;
+	int k, j, rc, have_end = 0;
+	fit_point endp;
 
 	for (k = 0; k < n; k++) {
-		int i = first + step * k, end = step > 0 ? n - 1 : 0;
+		int i = first + step * k;
 		fit_point *p = &pts[i];
 
-		rc = eval_point(f, L, base, grid_u(f, L, i, n), stage, p, e);
-		if (rc == ERR_OK && p->valid && stage != STAGE_SCAN &&
-		    !decisive(f, L, p))
-			rc = eval_point(f, L, base, p->u, STAGE_SCAN, p, e);
-		if (rc != ERR_OK)
-			return rc;
-		if (f->narrow[L] == 0)
-			continue;
-		if (!p->valid) {
-			nrun = 0;
+		if (i == end && have_end) {
+			*p = endp;
 			continue;
 		}
-		if (nrun == FIT_FLAT_POINTS)
-			memmove(run, run + 1, (FIT_FLAT_POINTS - 1) * sizeof run[0]);
-		else
-			nrun++;
-		run[nrun - 1] = p;
-		if (nrun < FIT_FLAT_POINTS || k + 1 >= n || !flat_run(f, L, run))
-			continue;
-		/* claim the narrow end; keep the points read, in order */
-		pts[end] = *p;
-		pts[end].u = grid_u(f, L, end, n);
-		pts[end].claimed = 1;
-		rc = fit_set(&pts[end].mat, f->which[L], value_of(f, L,
-			pts[end].u), e);
-		if (rc != ERR_OK)
+		if ((rc = scan_point(f, L, base, grid_u(f, L, i, n), p, e)) != ERR_OK)
 			return rc;
+		if (f->narrow[L] == 0 || k + 2 >= n || !p->valid ||
+		    !decisive(f, L, p) || !(p->mat.model->width(p->mat.p) <=
+		    finest_angle(f->t[L].ins)))
+			continue;
+		if (!have_end) {
+			rc = scan_point(f, L, base, grid_u(f, L, end, n), &endp, e);
+			if (rc != ERR_OK)
+				return rc;
+			have_end = 1;
+		}
+		if (!beyond_fine(f, L, p, &endp))
+			continue;
+		/* keep the points read and the end, in order */
 		if (step > 0) {
-			pts[k + 1] = pts[end];
+			pts[k + 1] = endp;
 		} else {
 			for (j = 0; j <= k; j++)
 				pts[1 + j] = pts[n - 1 - k + j];
+			pts[0] = endp;
 		}
 		*np = k + 2;
 		return ERR_OK;
@@ -1025,7 +1025,7 @@ slope_at(const fitter *f, int L, const fit_point *pts, int np,
 		const fit_point *q = &pts[i];
 		double du = fabs(q->u - best->u), dr = q->r.value - best->r.value;
 
-		if (q->claimed || du == 0.0 ||
+		if (du == 0.0 ||
 		    du > 4.0 * step || du >= du_min ||
 		    fabs(dr) < 10.0 * (q->r.err + best->r.err))
 			continue;

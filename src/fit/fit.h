@@ -14,10 +14,12 @@
  * The scan reads from the wide-lobe end, where readings are cheap, toward
  * the narrow one: each point first coarsely (to 5 % of the target), again
  * at the scan tolerance where that does not tell the side of the target.
- * Where three readings in a row of lobes finer than the instrument's
- * geometry agree within their errors, far from the target, the rest of
- * the range toward the narrow end reads the same (a mirror's value) and
- * is not read.  Brent's method (base/root.h) then closes in on the
+ * Once a lobe is finer than the instrument's geometry (the margin
+ * between the source's image and the receptor's edges, the gap to the
+ * side receptors), the narrow end is read too: where the two lie on one
+ * side of the target, far from it, the lobes between are not read -- a
+ * lobe that fine only gathers or sheds its faint tails as it narrows, so
+ * their readings lie between.  Brent's method (base/root.h) then closes in on the
  * crossing with loose readings, and a final reading there is accepted or
  * closed in on once more at the final tolerance; every reading is checked
  * against the monotone trend of the others.  The specularity s needs no

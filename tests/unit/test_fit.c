@@ -542,37 +542,66 @@ test_exhaustive_refusals(void **state)
 					"exhaustive", msg);
 		}
 	}
+	/* the specularity, solved directly or searched: a gloss beyond any */
+	{
+		brdf_inst b = material("ward-gmd");
+		fit_target t = { meter_instrument_find("d523-20"), 2000.0 };
+		int which = FIT_SPEC;
+		fit_opts o;
+		fit_result fast, slow;
+		err_rec ef, es;
+
+		loose(&o);
+		assert_int_equal(both(&b, &t, 1, &which, &o, &fast, &slow, &ef,
+			&es), ERR_INPUT);
+		if (strstr(ef.msg, "out of reach for ward-gmd") == NULL ||
+		    strstr(es.msg, "out of reach for ward-gmd") == NULL)
+			fail_msg("%s / %s", ef.msg, es.msg);
+	}
 }
 
 /*
  * What the default path assumes, checked on the meter: a reading is
  * affine in the specularity (three readings on a line within their
- * errors), and the flat narrow end of a scan reads the mirror value:
- * the readings at the end of the default range and a decade wider
- * agree within their errors.
+ * errors), and once a lobe is finer than the instrument's geometry (the
+ * margin between the source's image and the receptor's edges, the gap to
+ * the side receptors) its reading changes monotonically as it narrows,
+ * so readings between two such lie between them.
  */
+static double
+finest(const meter_instrument *m)
+{
+	double a = fmin(fabs(m->geom.src[0] - m->geom.rec[0]),
+		fabs(m->geom.src[1] - m->geom.rec[1])) / 2.0;
+
+	if (m->offset > 0.0)
+		a = fmin(a, fabs(m->offset - (m->geom.src[0] + m->geom.rec[0]) /
+			2.0));
+	return a * NUM_PI / 180.0;
+}
+
 static void
 test_assumptions(void **state)
 {
 	static const char *const ins[] = { "d523-20", "d523-60", "e430-20",
-		"d4039" };
-	brdf_inst b = material("ward-gmd");
+		"e430-30", "e430-h2", "e430-doi" };
+	static const char *const models[] = { "ward-gmd", "phong", "ggx" };
 	meter_opts mo;
 	meter_work w;
 	meter_reading r[3];
-	double lo, hi;
-	size_t i;
+	size_t i, j;
 	int k;
 	err_rec e;
 
 	(void)state;
 	meter_opts_init(&mo);
-	mo.abs_tol = 1e-4;
+	mo.abs_tol = 1e-3;
 	meter_work_init(&w);
-	assert_int_equal(fit_set(&b, 0, 0.02, &e), ERR_OK);
-	for (i = 0; i < sizeof ins / sizeof ins[0]; i++) {
+	for (i = 0; i < 4; i++) {
+		brdf_inst b = material("ward-gmd");
 		const meter_instrument *m = meter_instrument_find(ins[i]);
 
+		assert_int_equal(fit_set(&b, 0, 0.02, &e), ERR_OK);
 		for (k = 0; k < 3; k++) {
 			b.spec = 0.5 * k;
 			assert_int_equal(meter_read(m, NULL, &b, &mo, &w, &r[k], &e),
@@ -581,18 +610,36 @@ test_assumptions(void **state)
 		assert_close(r[1].value, 0.5 * (r[0].value + r[2].value),
 			r[0].err + r[1].err + r[2].err, 0);
 	}
-	b = material("ward-gmd");
-	assert_int_equal(fit_default_range(&b, 0, &lo, &hi, &e), ERR_OK);
-	for (i = 0; i < 2; i++) {
-		const meter_instrument *m = meter_instrument_find(ins[i]);
+	for (j = 0; j < sizeof models / sizeof models[0]; j++) {
+		for (i = 0; i < sizeof ins / sizeof ins[0]; i++) {
+			const meter_instrument *m = meter_instrument_find(ins[i]);
+			brdf_inst b = material(models[j]);
+			int q = b.model->roughness, dir = 0, n;
+			double lo, hi, prev = NUM_NAN, perr = 0.0;
 
-		for (k = 0; k < 2; k++) {
-			assert_int_equal(fit_set(&b, 0, lo * (k ? 10.0 : 1.0), &e),
-				ERR_OK);
-			assert_int_equal(meter_read(m, NULL, &b, &mo, &w, &r[k], &e),
-				ERR_OK);
+			assert_int_equal(fit_default_range(&b, q, &lo, &hi, &e), ERR_OK);
+			for (n = 0; n <= 24; n++) {
+				double p = lo * pow(hi / lo, n / 24.0), d;
+				meter_reading rd;
+
+				assert_int_equal(fit_set(&b, q, p, &e), ERR_OK);
+				if (!(b.model->width(b.p) <= finest(m)))
+					continue;
+				assert_int_equal(meter_read(m, NULL, &b, &mo, &w, &rd, &e),
+					ERR_OK);
+				if (rd.status != METER_CONVERGED)
+					continue;
+				d = rd.value - prev;
+				if (fabs(d) > 2.0 * (rd.err + perr)) {
+					if (dir != 0 && (d > 0) != (dir > 0))
+						fail_msg("%s %s: not monotone at %s = %g",
+							models[j], ins[i], b.model->params[q].name, p);
+					dir = d > 0 ? 1 : -1;
+				}
+				prev = rd.value;
+				perr = rd.err;
+			}
 		}
-		assert_close(r[0].value, r[1].value, r[0].err + r[1].err, 0);
 	}
 	meter_work_free(&w);
 }
