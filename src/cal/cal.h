@@ -38,15 +38,32 @@
  * Built-in functions: if(c, a, b) (a when c > 0; only the chosen branch is
  * evaluated), select(n, a1, a2, ..) (n rounded; select(0, ..) is the number
  * of alternatives), min max (any number of arguments), sqrt exp log log10
- * sin cos tan asin acos atan atan2 floor ceil erf erfc, rand(x) (a value in
- * [0, 1) that depends only on x), noise3(x, y, z) (our own gradient noise,
- * in about [-1, 1], 0 at integer points, smooth; not Radiance's values) and
- * arg(n) (arg(0) = count, arg(n) = nth real argument set by
+ * sin cos tan asin acos atan atan2 (atan2(0, 0) = 0) floor ceil erf erfc,
+ * rand(x) (Radiance's: a value in [0, 1) that depends only on x),
+ * noise3(x, y, z) (Radiance's: Perlin's improved noise, about [-1, 1], 0 at
+ * integer points), noise3x/y/z (its gradient as Radiance takes it, a
+ * backward difference of step 0.0005), fnoise3 (Radiance's fractal noise)
+ * and arg(n) (arg(0) = count, arg(n) = nth real argument set by
  * cal_state_set_args).  The preloaded library, written in the language
- * itself and replaceable by later definitions, defines PI DEGREE FTINY and
- * and or not abs sgn sq bound clip inside frac mod linterp Acos Asin Atan2
- * Exp Sqrt dot(ax,ay,az, bx,by,bz) cross(i, ax,ay,az, bx,by,bz) AC A1..A24.
- * Function-valued arguments (Radiance's dot(v1, v2)) are not supported.
+ * itself and replaceable by later definitions, gives every name of
+ * Radiance's rayinit.cal with its values: PI DEGREE FTINY and or not xor
+ * abs sgn sq bound inside frac mod tri linterp noop clip noneg red green
+ * blue grey clip_r clip_g clip_b clipgrey Acos Asin Atan2 Exp (0 below
+ * -100) Sqrt dot(v1, v2) cross(i, v1, v2) D N P hermite bezier bspline fade
+ * noise3a/b/c/d turbulence turbulencex/y/z unif2norm nrand U V Ldx Ldy Ldz
+ * Idx Idy Idz, and AC A1..A24.
+ *
+ * A parameter called with arguments takes a function: dot(v1, v2) :
+ * v1(1)*v2(1) + .. is called as dot(N, P), with the name of a function
+ * (or a parameter that takes one, passed on).  Such a function cannot be
+ * called from C.  Names may carry Radiance's context mark '`': a program
+ * is one context, the global one, so an outer mark at either end is
+ * dropped ("`x" and "x`" are x) and inner ones are part of the name.
+ * Input channels $1..$12 are the ray variables Dx .. S, as in Radiance's
+ * renderers; output channels ("$1 = ..", rcalc's) are refused.  The last
+ * definition of an input needs no ';'.  A definition that replaces a
+ * different one from an earlier file or string (not the library's) adds a
+ * warning, as Radiance warns of a redefined constant or variable.
  *
  * Function arguments are evaluated lazily and at most once per call, so a
  * user function can guard an argument the way if() does.  A ':' definition
@@ -68,7 +85,8 @@
  * that was being entered; ERR_NOMEM; ERR_SYSTEM file
  * errors; CAL_ERR_COMPUTE a math domain error during evaluation (sqrt of a
  * negative number, log of 0, acos(2), division by 0, select or arg index
- * out of range, a result that is not finite) -- Radiance's "compute error",
+ * out of range, exp overflow, rand of more than about 1e154, a noise
+ * coordinate beyond 2^31, a result that is not finite) -- Radiance's "compute error",
  * after which a renderer skips the sample.  Errors in parsed input carry
  * file:line; run-time errors carry the file:line of the failing operation.
  *

@@ -142,10 +142,14 @@ force(cal_state *st, const cal_frame *fr, int i, const cal_node *n)
 	return v;
 }
 
+/*
+ * Call definition def with the argument expressions args (those of n, a
+ * call or a call of a function argument), evaluated in frame fr.
+ */
 static double
-call_user(cal_state *st, const cal_frame *fr, const cal_node *n)
+call_user(cal_state *st, const cal_frame *fr, const cal_node *n, int def)
 {
-	const cal_def *d = &st->prog->defs[n->index];
+	const cal_def *d = &st->prog->defs[def];
 	int np = d->nparams, i;
 	size_t base = st->sp;
 	cal_frame f;
@@ -182,13 +186,49 @@ call_user(cal_state *st, const cal_frame *fr, const cal_node *n)
 	return v;
 }
 
+/*
+ * The definition a call of a function argument reaches: the argument
+ * expression of the frame's call, followed up the callers while it is a
+ * parameter passed on; -1 after a fault.
+ */
+static __attribute__((noinline)) int
+function_arg(cal_state *st, const cal_frame *fr, const cal_node *n)
+{
+	const cal_node *a = NULL;
+	const cal_def *d;
+	int i = n->index;
+
+	if (st->fault)
+		return -1;
+	while (fr != NULL && fr->args != NULL) {
+		a = fr->args[i];
+		if (a->op != CAL_OP_FPARAM)
+			break;
+		i = a->index;
+		fr = fr->caller;
+	}
+	if (fr == NULL || fr->args == NULL || a == NULL || a->op != CAL_OP_FREF) {
+		cal_fault(st, ERR_INPUT, n, "a function argument was given a number");
+		return -1;
+	}
+	d = &st->prog->defs[a->index];
+	if (n->nkid < d->nparams) {
+		cal_fault(st, ERR_INPUT, n, "function '%s' takes %d argument%s, %d "
+			"given", st->prog->syms[d->sym].name, d->nparams,
+			d->nparams == 1 ? "" : "s", n->nkid);
+		return -1;
+	}
+	return a->index;
+}
+
 static double
 eval_select(cal_state *st, const cal_frame *fr, const cal_node *n)
 {
 	double x = cal_eval(st, fr, n->kid[0]);
 	int count = n->nkid - 1;
 
-	if (!(x > -0.5 && x < count + 0.5)) {
+	/* as Radiance: index -0.5 still rounds to 0 */
+	if (!(x >= -0.5 && x < count + 0.5)) {
 		if (!st->fault)
 			compute_error(st, n, "select index out of range", x);
 		return 0.0;
@@ -259,31 +299,42 @@ eval_builtin(cal_state *st, const cal_frame *fr, const cal_node *n)
 	case CAL_FN_ATAN:
 		return atan(x);
 	case CAL_FN_ATAN2:
-		y = cal_eval(st, fr, n->kid[1]);
-		if (x == 0.0 && y == 0.0) {
-			compute_error(st, n, "atan2(0, 0) has no direction", 0.0);
-			return 0.0;
-		}
-		return atan2(x, y);
+		/* atan2(0, 0) is 0, as C and Radiance have it */
+		return atan2(x, cal_eval(st, fr, n->kid[1]));
 	case CAL_FN_FLOOR:
 		return floor(x);
 	case CAL_FN_CEIL:
 		return ceil(x);
 	case CAL_FN_RAND:
-		return cal_rand(x);
+		y = cal_rand(x);
+		if (!isfinite(y)) {
+			compute_error(st, n, "rand argument too large", x);
+			return 0.0;
+		}
+		return y;
 	case CAL_FN_ERF:
 		return erf(x);
 	case CAL_FN_ERFC:
 		return erfc(x);
 	case CAL_FN_NOISE3:
+	case CAL_FN_NOISE3X:
+	case CAL_FN_NOISE3Y:
+	case CAL_FN_NOISE3Z:
+	case CAL_FN_FNOISE3:
 		y = cal_eval(st, fr, n->kid[1]);
 		z = cal_eval(st, fr, n->kid[2]);
-		if (!(fabs(x) < 1e15 && fabs(y) < 1e15 && fabs(z) < 1e15)) {
-			compute_error(st, n, "noise3 argument too large",
+		/* the lattice cell must be an int, as in Radiance */
+		if (!(fabs(x) < 2147483647.0 && fabs(y) < 2147483647.0 &&
+		    fabs(z) < 2147483647.0)) {
+			compute_error(st, n, "noise argument too large",
 				fmax(fabs(x), fmax(fabs(y), fabs(z))));
 			return 0.0;
 		}
-		return cal_noise3(x, y, z);
+		if (n->fn == CAL_FN_NOISE3)
+			return cal_noise3(x, y, z);
+		if (n->fn == CAL_FN_FNOISE3)
+			return cal_fnoise3(x, y, z);
+		return cal_noise3_partial(x, y, z, n->fn - CAL_FN_NOISE3X);
 	case CAL_FN_ARG:
 		if (!(x > -0.5 && x < st->nargs + 0.5)) {
 			compute_error(st, n, "no such argument for arg()", x);
@@ -329,6 +380,8 @@ eval_bad(cal_state *st, const cal_node *n)
 	if (n->op == CAL_OP_BAD) {
 		cal_describe_bad(st->prog, n, msg, sizeof msg);
 		cal_fault(st, ERR_INPUT, n, "%s", msg);
+	} else if (n->op == CAL_OP_FREF || n->op == CAL_OP_FPARAM) {
+		cal_fault(st, ERR_INPUT, n, "a function argument used as a number");
 	} else {
 		cal_fault(st, ERR_INPUT, n, "internal error: unlinked expression");
 	}
@@ -361,7 +414,12 @@ cal_eval(cal_state *st, const cal_frame *fr, const cal_node *n)
 			return st->cache[n->index].value;
 		return eval_var(st, n);
 	case CAL_OP_CALL:
-		return call_user(st, fr, n);
+		return call_user(st, fr, n, n->index);
+	case CAL_OP_PCALL: {
+		int def = function_arg(st, fr, n);
+
+		return def < 0 ? 0.0 : call_user(st, fr, n, def);
+	}
 	case CAL_OP_BUILTIN:
 		return eval_builtin(st, fr, n);
 	case CAL_OP_IF:

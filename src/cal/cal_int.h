@@ -29,6 +29,9 @@ enum cal_op {
 	CAL_OP_MUL,
 	CAL_OP_DIV,
 	CAL_OP_POW,
+	CAL_OP_PCALL,        /* call of a function argument: index = parameter */
+	CAL_OP_FREF,         /* a function given as an argument: definition */
+	CAL_OP_FPARAM,       /* a function argument passed on: index = parameter */
 	CAL_OP_NAME,         /* before link: index = symbol, aux = 1 when called */
 	CAL_OP_BAD           /* after link: fn = enum cal_bad, index = symbol */
 };
@@ -37,7 +40,8 @@ enum cal_builtin {
 	CAL_FN_MIN, CAL_FN_MAX, CAL_FN_SQRT, CAL_FN_EXP, CAL_FN_LOG,
 	CAL_FN_LOG10, CAL_FN_SIN, CAL_FN_COS, CAL_FN_TAN, CAL_FN_ASIN,
 	CAL_FN_ACOS, CAL_FN_ATAN, CAL_FN_ATAN2, CAL_FN_FLOOR, CAL_FN_CEIL,
-	CAL_FN_RAND, CAL_FN_ERF, CAL_FN_ERFC, CAL_FN_NOISE3, CAL_FN_ARG,
+	CAL_FN_RAND, CAL_FN_ERF, CAL_FN_ERFC, CAL_FN_NOISE3, CAL_FN_NOISE3X,
+	CAL_FN_NOISE3Y, CAL_FN_NOISE3Z, CAL_FN_FNOISE3, CAL_FN_ARG,
 	CAL_FN_IF, CAL_FN_SELECT
 };
 
@@ -47,7 +51,8 @@ enum cal_bad {
 	CAL_BAD_NOT_FUNC,      /* 'x' is a variable, called with arguments */
 	CAL_BAD_EXT_CALLED,    /* 'Dx' is a ray parameter, called */
 	CAL_BAD_FUNC_AS_VAR,   /* function 'f' used without arguments */
-	CAL_BAD_FEW_ARGS       /* 'f' takes aux arguments, value given */
+	CAL_BAD_FEW_ARGS,      /* 'f' takes aux arguments, value given */
+	CAL_BAD_NOT_FUNC_ARG   /* argument aux of 'f' must name a function */
 };
 
 typedef struct cal_node cal_node;
@@ -77,6 +82,7 @@ typedef struct cal_def {
 	int ray_dep;           /* depends on externals or arg() */
 	const cal_node *bad;   /* a reachable reference error, or NULL */
 	uint64_t strict;       /* parameters every evaluation of the body uses */
+	uint64_t fparams;      /* parameters that take a function (link) */
 } cal_def;
 
 typedef struct cal_sym {
@@ -207,8 +213,12 @@ typedef struct cal_builtin_info {
 extern const cal_builtin_info cal_builtins[];   /* ends with name NULL */
 const cal_builtin_info *cal_builtin_find(const char *name);
 extern const char cal_library_text[];
+/* The library is the first input of every program. */
+#define CAL_LIBRARY_FILE 0
 extern const char *const cal_ray_var_names[];
 double cal_rand(double x);
 double cal_noise3(double x, double y, double z);
+double cal_noise3_partial(double x, double y, double z, int axis);
+double cal_fnoise3(double x, double y, double z);
 
 #endif

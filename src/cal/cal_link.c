@@ -6,6 +6,9 @@
  * pass over the reversed graph, so long chains cost no C stack):
  *   ray_dep  the value depends on externals or arg() -- never folded;
  *   bad      a reference error can be reached -- handles refuse it.
+ * A parameter a function calls ("v1(1)" in rayinit.cal's dot(v1, v2))
+ * takes a function: the call's argument must name one, and becomes a
+ * reference to its definition.
  * Small functions that call no others are inlined where no argument
  * expression would be duplicated (an argument used more than once must be
  * a leaf), which keeps the lazy, at-most-once meaning of arguments.
@@ -41,6 +44,89 @@ make_bad(cal_prog *prog, cal_node *n, int kind, int expected)
 	n->aux = expected;
 }
 
+static uint64_t
+param_bit(int i)
+{
+	return i >= 0 && i < 64 ? (uint64_t)1 << i : 0;
+}
+
+/*
+ * The arguments of a call to d at the positions of its function
+ * parameters: a function's name becomes CAL_OP_FREF, a parameter of the
+ * caller CAL_OP_FPARAM (passed on); anything else is refused.
+ */
+static void
+resolve_function_args(const cal_prog *prog, cal_node *n, const cal_def *d,
+	cal_prog *wprog)
+{
+	int i;
+
+	for (i = 0; i < n->nkid && i < d->nparams; i++) {
+		cal_node *k = n->kid[i];
+
+		if (!(d->fparams & param_bit(i)))
+			continue;
+		if (k->op == CAL_OP_PARAM) {
+			k->op = CAL_OP_FPARAM;
+			continue;
+		}
+		if (k->op == CAL_OP_NAME && !k->aux && k->nkid == 0) {
+			const cal_sym *ks = &prog->syms[k->index];
+
+			if (ks->def >= 0 && prog->defs[ks->def].is_func) {
+				k->op = CAL_OP_FREF;
+				k->index = ks->def;
+				continue;
+			}
+		}
+		make_bad(wprog, k, CAL_BAD_NOT_FUNC_ARG, i + 1);
+		k->index = n->index;
+	}
+}
+
+/*
+ * Which parameters of every function take a function: those it calls
+ * ("v1(1)") and those it passes on to a function parameter of another
+ * (interp_arr`'s f to interp_arr2`).  Read on the unresolved trees, to a
+ * fixed point.
+ */
+static int
+scan_fparams(const cal_prog *prog, const cal_node *n, uint64_t *mask)
+{
+	uint64_t before = *mask;
+	int i;
+
+	if (n->op == CAL_OP_PCALL)
+		*mask |= param_bit(n->index);
+	if (n->op == CAL_OP_NAME && n->aux && prog->syms[n->index].def >= 0) {
+		const cal_def *d = &prog->defs[prog->syms[n->index].def];
+
+		for (i = 0; d->is_func && i < n->nkid && i < d->nparams; i++)
+			if ((d->fparams & param_bit(i)) &&
+			    n->kid[i]->op == CAL_OP_PARAM)
+				*mask |= param_bit(n->kid[i]->index);
+	}
+	for (i = 0; i < n->nkid; i++)
+		scan_fparams(prog, n->kid[i], mask);
+	return *mask != before;
+}
+
+static void
+function_params(cal_prog *prog)
+{
+	int d, changed = 1;
+
+	for (d = 0; d < prog->ndefs; d++)
+		prog->defs[d].fparams = 0;
+	while (changed) {
+		changed = 0;
+		for (d = 0; d < prog->ndefs; d++)
+			if (prog->defs[d].is_func)
+				changed |= scan_fparams(prog, prog->defs[d].body,
+					&prog->defs[d].fparams);
+	}
+}
+
 /*
  * Resolve the names of a tree in place.  wprog (the same program, or NULL)
  * receives extra-argument warnings and counts the nodes freed; with NULL
@@ -52,6 +138,10 @@ cal_resolve(const cal_prog *prog, cal_node *n, cal_prog *wprog)
 	const cal_sym *sym;
 	int i, rc, called, nargs;
 
+	if (n->op == CAL_OP_NAME && n->aux && prog->syms[n->index].def >= 0 &&
+	    prog->defs[prog->syms[n->index].def].fparams != 0)
+		resolve_function_args(prog, n, &prog->defs[prog->syms[n->index].def],
+			wprog);
 	for (i = 0; i < n->nkid; i++) {
 		rc = cal_resolve(prog, n->kid[i], wprog);
 		if (rc < 0)
@@ -157,7 +247,7 @@ cal_find_bad(const cal_prog *prog, const cal_node *n)
 
 	if (n->op == CAL_OP_BAD)
 		return n;
-	if ((n->op == CAL_OP_VAR || n->op == CAL_OP_CALL) &&
+	if ((n->op == CAL_OP_VAR || n->op == CAL_OP_CALL || n->op == CAL_OP_FREF) &&
 	    prog->defs[n->index].bad != NULL)
 		return prog->defs[n->index].bad;
 	for (i = 0; i < n->nkid; i++) {
@@ -188,6 +278,7 @@ scan_refs(const cal_node *n, int *refs, int *count, char *ray, const cal_node **
 	switch (n->op) {
 	case CAL_OP_VAR:
 	case CAL_OP_CALL:
+	case CAL_OP_FREF:
 		if (refs != NULL)
 			refs[*count] = n->index;
 		++*count;
@@ -346,10 +437,23 @@ has_call(const cal_node *n)
 {
 	int i;
 
-	if (n->op == CAL_OP_CALL)
+	if (n->op == CAL_OP_CALL || n->op == CAL_OP_PCALL)
 		return 1;
 	for (i = 0; i < n->nkid; i++)
 		if (has_call(n->kid[i]))
+			return 1;
+	return 0;
+}
+
+static int
+has_bad(const cal_node *n)
+{
+	int i;
+
+	if (n->op == CAL_OP_BAD)
+		return 1;
+	for (i = 0; i < n->nkid; i++)
+		if (has_bad(n->kid[i]))
 			return 1;
 	return 0;
 }
@@ -415,6 +519,10 @@ inline_calls(cal_prog *prog, int self, cal_node *n, int *changed)
 	for (i = 0; i < d->nparams; i++)
 		if (!is_leaf(n->kid[i]) && param_uses(d->body, i) > 1)
 			return n;
+	/* the definitions' bad pointers may point into the arguments */
+	for (i = 0; i < n->nkid; i++)
+		if (has_bad(n->kid[i]))
+			return n;
 	copy = copy_subst(prog, d->body, n->kid);
 	if (copy == NULL)
 		return n;             /* out of nodes: the call stays */
@@ -458,6 +566,9 @@ strict_of(const cal_prog *prog, const cal_node *n)
 	case CAL_OP_SELECT:
 		/* select(0, ..) evaluates no alternative */
 		return strict_of(prog, n->kid[0]);
+	case CAL_OP_PCALL:
+		/* the function called is known only when it runs */
+		return 0;
 	case CAL_OP_CALL: {
 		uint64_t callee = prog->defs[n->index].strict;
 
@@ -532,6 +643,9 @@ fixed(const cal_prog *prog, const cal_node *n)
 	case CAL_OP_EXT:
 	case CAL_OP_BAD:
 	case CAL_OP_NAME:
+	case CAL_OP_PCALL:
+	case CAL_OP_FREF:
+	case CAL_OP_FPARAM:
 		return 0;
 	case CAL_OP_VAR:
 		return !prog->defs[n->index].ray_dep && prog->defs[n->index].bad == NULL;
@@ -590,15 +704,28 @@ fold(cal_prog *prog, cal_state *scratch, cal_node *n)
 	return n;
 }
 
+/* ray_dep and bad of every definition from its current body. */
+static int
+analyse(cal_prog *prog)
+{
+	graph g;
+	int rc = graph_build(prog, &g);
+
+	if (rc == ERR_OK)
+		rc = propagate(prog, &g);
+	graph_free(&g);
+	return rc;
+}
+
 int
 cal_prog_link(cal_prog *prog, err_rec *err)
 {
 	cal_state scratch;
-	graph g;
 	int d, rc;
 
 	if (prog->linked)
 		return err_set(err, ERR_INPUT, "program is already linked");
+	function_params(prog);
 	for (d = 0; d < prog->ndefs; d++) {
 		rc = cal_resolve(prog, prog->defs[d].body, prog);
 		if (rc < 0)
@@ -612,10 +739,7 @@ cal_prog_link(cal_prog *prog, err_rec *err)
 		    "of that name", sym->name) < 0)
 			return err_set(err, ERR_NOMEM, "out of memory");
 	}
-	rc = graph_build(prog, &g);
-	if (rc == ERR_OK)
-		rc = propagate(prog, &g);
-	graph_free(&g);
+	rc = analyse(prog);
 	if (rc < 0)
 		return err_set(err, rc, "out of memory");
 	for (d = 0; d < prog->ndefs; d++) {
@@ -642,6 +766,11 @@ cal_prog_link(cal_prog *prog, err_rec *err)
 	for (d = 0; d < prog->ndefs; d++)
 		prog->defs[d].body = fold(prog, &scratch, prog->defs[d].body);
 	cal_state_release(&scratch);
+	/* folding drops branches: bad must not point into freed nodes, and
+	   an error only a dropped branch reached is no longer reachable */
+	rc = analyse(prog);
+	if (rc < 0)
+		return err_set(err, rc, "out of memory");
 	for (d = 0; d < prog->ndefs; d++) {
 		prog->defs[d].height = cal_node_height(prog->defs[d].body);
 		prog->defs[d].size = cal_node_count(prog->defs[d].body);

@@ -2,12 +2,19 @@
  * cal_parse.c -- lexer and recursive-descent parser.
  *
  *     file  := { ';' | defn }
- *     defn  := NAME [ '(' NAME { ',' NAME } ')' ] ( '=' | ':' ) E1 ';'
+ *     defn  := NAME [ '(' NAME { ',' NAME } ')' ] ( '=' | ':' ) E1 ( ';' | EOF )
  *     E1    := E2 { ( '+' | '-' ) E2 }
  *     E2    := E3 { ( '*' | '/' ) E3 }
  *     E3    := E4 [ '^' E3 ]                   right-associative
  *     E4    := ( '-' | '+' ) E4 | E5           so -2^2 = (-2)^2
  *     E5    := NUMBER | NAME [ '(' E1 { ',' E1 } ')' ] | '(' E1 ')'
+ *
+ * Names may carry Radiance's context mark '`' ("un2`P.", "interp_arr`").
+ * A program is one context, the global one, so a name is read the way
+ * Radiance qualifies it there: a leading mark (explicit local) and a
+ * trailing one (explicit global) are dropped, marks inside are part of the
+ * name.  A parameter called with arguments ("v1(1)" in dot(v1, v2)) takes
+ * a function: see cal_link.c.
  *
  * Every recursion is counted against max_depth and every tree's height is
  * bounded by it too, so neither parsing nor the recursive passes over the
@@ -35,6 +42,8 @@ typedef struct parser {
 	double num;
 	const char *name;
 	size_t namelen;
+	int marked;            /* the name token had a context mark */
+	int channel;           /* the name token was an input channel "$n" */
 	/* parameters of the function being parsed */
 	const int *params;
 	int nparams;
@@ -55,10 +64,14 @@ is_digit(int c)
 	return c >= '0' && c <= '9';
 }
 
+/* Radiance's context mark */
+#define CONTEXT_MARK '`'
+
 static int
 is_name_char(int c)
 {
-	return is_letter(c) || is_digit(c) || c == '_' || c == '.';
+	return is_letter(c) || is_digit(c) || c == '_' || c == '.' ||
+		c == CONTEXT_MARK;
 }
 
 static const char *
@@ -204,6 +217,38 @@ lex_number(parser *ps)
 	return ERR_OK;
 }
 
+/*
+ * Radiance's renderers read input channel $n as ray variable n: $1..$12
+ * are Dx Dy Dz Nx Ny Nz Px Py Pz T Rdot S.  Any other channel stays the
+ * name "$n", an undefined variable if it is ever evaluated.
+ */
+static int
+lex_channel(parser *ps)
+{
+	static const char *const ray[] = { "Dx", "Dy", "Dz", "Nx", "Ny", "Nz",
+		"Px", "Py", "Pz", "T", "Rdot", "S" };
+	const char *q = ps->p + 1;
+	long n = 0;
+
+	while (q < ps->end && is_digit((unsigned char)*q)) {
+		if (n < 1000)
+			n = 10 * n + (*q - '0');
+		q++;
+	}
+	if (n >= 1 && n <= 12) {
+		ps->name = ray[n - 1];
+		ps->namelen = strlen(ps->name);
+	} else {
+		ps->name = ps->p;
+		ps->namelen = (size_t)(q - ps->p);
+	}
+	ps->p = q;
+	ps->tok = TK_NAME;
+	ps->channel = 1;
+	ps->marked = 0;
+	return ERR_OK;
+}
+
 static int
 lex(parser *ps)
 {
@@ -220,13 +265,26 @@ lex(parser *ps)
 	if (is_digit(c) || (c == '.' && ps->p + 1 < ps->end &&
 	    is_digit((unsigned char)ps->p[1])))
 		return lex_number(ps);
-	if (is_letter(c)) {
-		const char *q = ps->p;
+	ps->channel = 0;
+	if (is_letter(c) || c == CONTEXT_MARK) {
+		const char *q = ps->p, *start = ps->p;
 
 		while (q < ps->end && is_name_char((unsigned char)*q))
 			q++;
 		ps->name = ps->p;
 		ps->namelen = (size_t)(q - ps->p);
+		ps->marked = memchr(start, CONTEXT_MARK, ps->namelen) != NULL;
+		ps->p = q;
+		/* the global context: drop an outer mark at either end */
+		if (ps->namelen > 0 && ps->name[0] == CONTEXT_MARK) {
+			ps->name++;
+			ps->namelen--;
+		}
+		if (ps->namelen > 0 && ps->name[ps->namelen - 1] == CONTEXT_MARK)
+			ps->namelen--;
+		if (ps->namelen == 0 || !is_letter((unsigned char)ps->name[0]))
+			return syntax(ps, ps->line, "bad name '%.*s'",
+				(int)(q - start > 40 ? 40 : q - start), start);
 		if (ps->namelen > (size_t)ps->prog->lim.max_name) {
 			char buf[64];
 
@@ -235,10 +293,11 @@ lex(parser *ps)
 				"name longer than %d characters '%s'",
 				ps->prog->lim.max_name, buf);
 		}
-		ps->p = q;
 		ps->tok = TK_NAME;
 		return ERR_OK;
 	}
+	if (c == '$' && ps->p + 1 < ps->end && is_digit((unsigned char)ps->p[1]))
+		return lex_channel(ps);
 	if (c != '\0' && strchr("()+-*/^,;=:", c) != NULL) {
 		ps->p++;
 		ps->tok = c;
@@ -362,9 +421,12 @@ binary(parser *ps, int op, cal_node *a, cal_node *b, cal_node **out)
 	return ERR_OK;
 }
 
-/* Arguments of a call whose name token has been consumed; '(' is current. */
+/*
+ * Arguments of a call whose name token has been consumed; '(' is current.
+ * op is CAL_OP_NAME (index a symbol) or CAL_OP_PCALL (index a parameter).
+ */
 static int
-parse_call(parser *ps, int sym, int line, cal_node **out)
+parse_call(parser *ps, int op, int index, int line, cal_node **out)
 {
 	cal_node *args[8], **many = args, *n;
 	int nargs = 0, cap = 8, rc, i;
@@ -403,9 +465,9 @@ parse_call(parser *ps, int sym, int line, cal_node **out)
 		break;
 	}
 	n = NULL;
-	if (rc == ERR_OK && (n = new_node(ps, CAL_OP_NAME, nargs, &rc)) != NULL) {
-		n->index = sym;
-		n->aux = 1;
+	if (rc == ERR_OK && (n = new_node(ps, op, nargs, &rc)) != NULL) {
+		n->index = index;
+		n->aux = op == CAL_OP_NAME;
 		n->line = line;
 		for (i = 0; i < nargs; i++)
 			n->kid[i] = many[i];
@@ -464,10 +526,7 @@ parse_e5(parser *ps, cal_node **out)
 		}
 		if (i < ps->nparams) {
 			if (ps->tok == '(')
-				return err_set_at(ps->err, ERR_INPUT, file_name(ps), line,
-					"parameter '%.*s' called as a function "
-					"(function arguments are not supported)",
-					(int)namelen, name);
+				return parse_call(ps, CAL_OP_PCALL, i, line, out);
 			n = new_node(ps, CAL_OP_PARAM, 0, &rc);
 			if (n == NULL)
 				return rc;
@@ -480,7 +539,7 @@ parse_e5(parser *ps, cal_node **out)
 		if (sym < 0)
 			return sym;
 		if (ps->tok == '(')
-			return parse_call(ps, sym, line, out);
+			return parse_call(ps, CAL_OP_NAME, sym, line, out);
 		n = new_node(ps, CAL_OP_NAME, 0, &rc);
 		if (n == NULL)
 			return rc;
@@ -682,7 +741,7 @@ parse_def(parser *ps, cal_parsed_def *d)
 			rc = lex(ps);
 			if (rc < 0)
 				return rc;
-			if (ps->tok != TK_NAME) {
+			if (ps->tok != TK_NAME || ps->marked || ps->channel) {
 				char what[320];
 
 				snprintf(what, sizeof what,
@@ -732,6 +791,8 @@ parse_def(parser *ps, cal_parsed_def *d)
 	ps->nparams = 0;
 	if (rc < 0)
 		return rc;
+	if (ps->tok == TK_EOF)          /* the last one needs no ';' */
+		return ERR_OK;
 	if (ps->tok != ';') {
 		char what[320];
 
@@ -760,6 +821,11 @@ cal_parse_defs(cal_prog *prog, int file, const char *text, size_t len,
 		}
 		if (ps.tok != TK_NAME) {
 			rc = expected(&ps, "a definition");
+			break;
+		}
+		if (ps.channel) {
+			rc = syntax(&ps, ps.tokline, "an output channel ('$' "
+				"assignment) is for rcalc, not a function file");
 			break;
 		}
 		if (n == cap) {

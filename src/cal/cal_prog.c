@@ -300,6 +300,40 @@ cal_prog_set_path(cal_prog *prog, const char *dirs, err_rec *err)
 	return ERR_OK;
 }
 
+/* Whether two parsed trees say the same. */
+static int
+same_tree(const cal_node *a, const cal_node *b)
+{
+	int i;
+
+	if (a->op != b->op || a->fn != b->fn || a->nkid != b->nkid ||
+	    a->index != b->index || a->aux != b->aux ||
+	    (a->op == CAL_OP_CONST && !(a->value == b->value)))
+		return 0;
+	for (i = 0; i < a->nkid; i++)
+		if (!same_tree(a->kid[i], b->kid[i]))
+			return 0;
+	return 1;
+}
+
+/*
+ * A definition that replaces a different one from an input other than
+ * the library is worth a warning, as in Radiance ("constant redefined",
+ * "redefined"); replacing a library definition is what the library is for.
+ */
+static int
+warn_redefinition(cal_prog *prog, const cal_def *old, int file,
+	const cal_parsed_def *pd)
+{
+	if (old->file == CAL_LIBRARY_FILE || (old->is_func == pd->is_func &&
+	    old->is_const == pd->is_const && old->nparams == pd->nparams &&
+	    same_tree(old->body, pd->body)))
+		return 0;
+	return cal_add_warning(prog, file, pd->line, "%s'%s' redefined (was "
+		"defined at %s:%d)", old->is_const ? "constant " : "",
+		prog->syms[pd->sym].name, cal_file_name(prog, old->file), old->line);
+}
+
 static int
 install(cal_prog *prog, int file, cal_parsed_def *pd, int npd, err_rec *err)
 {
@@ -318,6 +352,8 @@ install(cal_prog *prog, int file, cal_parsed_def *pd, int npd, err_rec *err)
 			memset(d, 0, sizeof *d);
 		} else {
 			d = &prog->defs[sym->def];
+			if (warn_redefinition(prog, d, file, &pd[i]) < 0)
+				return err_set(err, ERR_NOMEM, "out of memory");
 			cal_node_free(prog, d->body);
 		}
 		d->sym = pd[i].sym;
@@ -533,6 +569,10 @@ cal_describe_bad(const cal_prog *prog, const cal_node *n, char *buf, size_t size
 	case CAL_BAD_FUNC_AS_VAR:
 		snprintf(buf, size, "function '%s' used without arguments", name);
 		break;
+	case CAL_BAD_NOT_FUNC_ARG:
+		snprintf(buf, size, "argument %d of '%s' must be the name of a "
+			"function", n->aux, name);
+		break;
 	default:
 		snprintf(buf, size, "function '%s' takes %s%d argument%s, %d given",
 			name, n->aux < 0 ? "at least " : "",
@@ -581,6 +621,9 @@ cal_prog_function(cal_prog *prog, const char *name, int nargs, err_rec *err)
 			d->nparams, nargs);
 	if (d->bad != NULL)
 		return cal_report_bad(prog, d->bad, err);
+	if (d->fparams != 0)
+		return err_set_at(err, ERR_INPUT, cal_file_name(prog, d->file), d->line,
+			"function '%s' takes functions as arguments, not numbers", name);
 	if (nargs > d->nparams &&
 	    cal_add_warning(prog, d->file, d->line,
 		    "function '%s' takes %d argument%s, called with %d; the extra "
@@ -640,7 +683,12 @@ cal_prog_check(const cal_prog *prog, err_rec *err)
 	if (!prog->linked)
 		return err_set(err, ERR_INPUT, "program is not linked");
 	for (i = 0; i < prog->ndefs; i++) {
-		const cal_node *bad = cal_find_bad(prog, prog->defs[i].body);
+		const cal_node *bad;
+
+		/* the library's ray functions may lack their ray variables */
+		if (prog->defs[i].file == CAL_LIBRARY_FILE)
+			continue;
+		bad = cal_find_bad(prog, prog->defs[i].body);
 
 		if (bad != NULL)
 			return cal_report_bad(prog, bad, err);

@@ -479,8 +479,9 @@ test_domain_errors(void **unused)
 	static const char *bad[] = {
 		"sqrt(-1)", "log(0)", "log(-2)", "log10(0)", "acos(2)", "asin(-1.5)",
 		"1/0", "x/(y-2)", "(-8)^(1/3)", "0^-1", "exp(1000)", "10^400",
-		"atan2(0, 0)", "arg(1)", "arg(-1)", "select(5, 1, 2)",
-		"noise3(1e300, 0, 0)", "1e300*1e300",
+		"arg(1)", "arg(-1)", "select(5, 1, 2)",
+		"noise3(1e300, 0, 0)", "noise3x(0, 3e9, 0)", "fnoise3(0, 0, -3e9)",
+		"1e300*1e300", "rand(1e300)", "Exp(710)",
 	};
 	err_rec e;
 	cal_prog *p = build("dummy = 0;", &e);
@@ -524,13 +525,301 @@ test_library(void **unused)
 		{ "Acos(1.5)", 0 }, { "Acos(-7)", NUM_PI }, { "Acos(0.5)", 1.0471975511965979 },
 		{ "Asin(2)", NUM_PI / 2 }, { "Sqrt(-4)", 0 }, { "Sqrt(9)", 3 },
 		{ "Atan2(0, 0)", 0 }, { "Atan2(1, 1)", NUM_PI / 4 },
-		{ "Exp(-1e6)", 4.9406564584124654e-324 }, { "Exp(2)", 7.38905609893065 },
-		{ "dot(1, 2, 3, 4, 5, 6)", 32 },
-		{ "cross(1, 1, 0, 0, 0, 1, 0)", 0 }, { "cross(3, 1, 0, 0, 0, 1, 0)", 1 },
-		{ "cross(2, 0, 0, 1, 1, 0, 0)", 1 },
+		{ "Exp(-1e6)", 0 }, { "Exp(-100.5)", 0 }, { "Exp(-99.5)", 5.5308437014783e-44 },
+		{ "Exp(2)", 7.38905609893065 }, { "Exp(709)", 8.218407461554972e307 },
+		{ "atan2(0, 0)", 0 }, { "atan2(-0.0, -1)", -NUM_PI },
 	};
 	(void)unused;
 	run_table(c, N(c), "dummy = 0;");
+}
+
+/*
+ * The rest of Radiance's rayinit.cal: values by hand and closed forms.
+ * The ray variables: D = (0, -0.6, -0.8), N = (1, 0, 0), P = (2, 3, 4),
+ * NP = (0, 0, 1), RdotP = 0.8, real arguments ending in the up vector
+ * (0, 1, 0).
+ */
+static void
+test_rayinit_names(void **unused)
+{
+	static const expr_case c[] = {
+		{ "xor(1, -1)", 1 }, { "xor(1, 1)", -1 }, { "xor(-1, 2)", 2 },
+		{ "xor(-1, -3)", -3 },
+		{ "tri(0, 1)", 0 }, { "tri(1, 1)", 1 }, { "tri(2.5, 1)", 0.5 },
+		{ "tri(-0.25, 1)", 0.25 }, { "tri(7, 2)", 1 },
+		{ "noop(-3)", -3 }, { "noneg(-2)", 0 }, { "noneg(2)", 2 },
+		{ "red(-1, 2, 3)", 0 }, { "red(.4, 2, 3)", .4 }, { "green(.1, .2, .3)", .2 },
+		{ "blue(.1, .2, .3)", .3 }, { "grey(1, 1, 1)", 1 }, { "grey(-1, 0, 0)", 0 },
+		{ "grey(0, 1, 0)", .670114631 }, { "clip_r(1.5, 0, 0)", 1 },
+		{ "clip_g(0, -1, 0)", 0 }, { "clip_b(0, 0, .3)", .3 },
+		{ "clipgrey(2, 2, 2)", 1 }, { "clipgrey(.5, .5, .5)", .5 },
+		{ "fade(1, 3, 0)", 1 }, { "fade(1, 3, 2)", 2.6 }, { "fade(1, 3, 20)", 3 },
+		/* cubic curves: end values, end slopes, mid points */
+		{ "hermite(2, 5, 0, 0, 0)", 2 }, { "hermite(2, 5, 0, 0, 1)", 5 },
+		{ "hermite(0, 0, 1, 0, .5)", .125 }, { "hermite(0, 0, 0, 1, .5)", -.125 },
+		{ "hermite(1, 2, 3, 4, .3)", 1.405 },
+		{ "bezier(1, 2, 3, 4, 0)", 1 }, { "bezier(1, 2, 3, 4, 1)", 4 },
+		{ "bezier(1, 7, 3, 4, .5)", (1 + 21 + 9 + 4) / 8.0 },
+		{ "bspline(1, 2, 3, 5, 0)", (1 + 8 + 3) / 6.0 },
+		{ "bspline(1, 2, 3, 5, 1)", (2 + 12 + 5) / 6.0 },
+		{ "bspline(1, 1, 1, 1, .37)", 1 },
+		{ "D(2)", -0.6 }, { "N(1)", 1 }, { "P(3)", 4 },
+		{ "dot(D, P)", -0.6 * 3 - 0.8 * 4 }, { "dot(N, N)", 1 },
+		{ "cross(1, D, P)", -0.6 * 4 + 0.8 * 3 }, { "cross(2, D, P)", -0.8 * 2 },
+		{ "cross(3, D, P)", 0.6 * 2 },
+		/* U, V: N = x, so U = Py and V = Pz */
+		{ "U", 3 }, { "V", 4 },
+		/* the frame of up (0, 1, 0) about NP = z: x = (0, 1, 0), y = (1, 0, 0) */
+		{ "Ldx(.1, .2, .3)", .2 }, { "Ldy(.1, .2, .3)", .1 }, { "Ldz(.1, .2, .3)", .3 },
+		{ "Idx", 0.6 }, { "Idy", 0 }, { "Idz", 0.8 },
+
+	};
+	static const double args[] = { 0.5, 0.5, 0.5, 0, 1, 0 };
+	static const struct { const char *name; double v; } ray[] = {
+		{ "Dx", 0 }, { "Dy", -0.6 }, { "Dz", -0.8 }, { "Nx", 1 }, { "Ny", 0 },
+		{ "Nz", 0 }, { "Px", 2 }, { "Py", 3 }, { "Pz", 4 }, { "NxP", 0 },
+		{ "NyP", 0 }, { "NzP", 1 }, { "RdotP", 0.8 },
+	};
+	err_rec e;
+	cal_prog *p = build("dummy = 0;", &e);
+	cal_state *s = cal_state_new(p, &e);
+	size_t i;
+
+	(void)unused;
+	for (i = 0; i < N(ray); i++)
+		cal_state_set(s, cal_prog_external(p, ray[i].name, &e), ray[i].v);
+	cal_state_set_args(s, args, 6);
+	for (i = 0; i < N(c); i++) {
+		double v = eval_ok(p, s, c[i].text);
+
+		if (!(fabs(v - c[i].want) <= 1e-14 * fmax(1.0, fabs(c[i].want)))) {
+			print_error("'%s' = %.17g, want %.17g\n", c[i].text, v, c[i].want);
+			fail();
+		}
+	}
+	/* noise3a/b/c and noise3d are the partials; turbulence sums octaves */
+	assert_close(eval_ok(p, s, "noise3a(.3, .6, .9)"),
+		eval_ok(p, s, "noise3x(.3, .6, .9)"), 0, 0);
+	assert_close(eval_ok(p, s, "noise3b(.3, .6, .9)"),
+		eval_ok(p, s, "noise3y(.3, .6, .9)"), 0, 0);
+	assert_close(eval_ok(p, s, "noise3d(3, .3, .6, .9)"),
+		eval_ok(p, s, "noise3z(.3, .6, .9)"), 0, 0);
+	assert_close(eval_ok(p, s, "turbulence(.3, .6, .9, 1)"),
+		fabs(eval_ok(p, s, "noise3(.3, .6, .9)")), 0, 0);
+	assert_close(eval_ok(p, s, "turbulence(.3, .6, .9, .5)"),
+		fabs(eval_ok(p, s, "noise3(.3, .6, .9)")) +
+		fabs(0.5 * eval_ok(p, s, "noise3(.6, 1.2, 1.8)")), 1e-15, 0);
+	assert_close(eval_ok(p, s, "turbulencey(.3, .6, .9, 1)"),
+		(eval_ok(p, s, "noise3(.3, .6, .9)") > 0 ? 1 : -1) *
+		eval_ok(p, s, "noise3y(.3, .6, .9)"), 0, 0);
+	/* the normal quantile: odd about 1/2, within A&S's 4.5e-4 of the
+	   true 1.959964 and 1.281552 */
+	assert_close(eval_ok(p, s, "unif2norm(.975)"), 1.959964, 4.5e-4, 0);
+	assert_close(eval_ok(p, s, "unif2norm(.1)"), -1.281552, 4.5e-4, 0);
+	assert_close(eval_ok(p, s, "unif2norm(.025) + unif2norm(.975)"), 0, 1e-15, 0);
+	assert_close(eval_ok(p, s, "unif2norm(.5)"), 0, 4.5e-4, 0);
+	assert_close(eval_ok(p, s, "nrand(3)"), eval_ok(p, s, "unif2norm(rand(3))"),
+		0, 0);
+	cal_state_free(s);
+	cal_prog_free(p);
+}
+
+/*
+ * rand and the noise family against Radiance 6.1a's own values: rand from
+ * rcalc (9 digits), the noise functions from rtrace through a colorfunc
+ * glow (single-precision colours, so to 1e-7 of their size).
+ */
+static void
+test_radiance_values(void **unused)
+{
+	static const struct { const char *text; double want, tol; } c[] = {
+		{ "rand(0.5)", 0.234347013, 1e-9 }, { "rand(-3.7)", 0.0311368565, 1e-9 },
+		{ "noise3(1.3, 2.7, 1.7)", 3.932051181793213 - 4, 1e-6 },
+		{ "noise3x(1.3, 2.7, 1.7)", 3.017972230911255 - 4, 1e-6 },
+		{ "fnoise3(1.3, 2.7, 1.7)", 4.329500675201416 - 4, 1e-6 },
+		{ "noise3(-7, 4, 1.7)", 3.7489240169525146 - 4, 1e-6 },
+		{ "noise3(0.37, 5.21, -2.6)", 0.23126789927482605, 1e-7 },
+		{ "noise3x(0.37, 5.21, -2.6)", -0.19091030955314636, 1e-7 },
+		{ "noise3y(0.37, 5.21, -2.6)", 0.2804130017757416, 1e-7 },
+		{ "noise3z(0.37, 5.21, -2.6)", 0.03998580202460289, 1e-7 },
+		{ "fnoise3(0.37, 5.21, -2.6)", 0.12471119314432144, 1e-7 },
+		{ "turbulence(0.37, 5.21, -2.6, 0.05)", 0.1950325220823288, 1e-7 },
+		{ "noise3(-11.45, 0.83, 7.09)", 0.24841834604740143, 1e-7 },
+		{ "noise3y(-11.45, 0.83, 7.09)", -0.7908637523651123, 1e-7 },
+		{ "noise3z(-11.45, 0.83, 7.09)", 0.8684021830558777, 1e-7 },
+		{ "fnoise3(-11.45, 0.83, 7.09)", 0.18534612655639648, 1e-7 },
+		{ "noise3(123.4, -56.7, 0.5)", 0.2903452515602112, 1e-7 },
+		{ "noise3x(123.4, -56.7, 0.5)", -0.7499322891235352, 1e-7 },
+		{ "fnoise3(123.4, -56.7, 0.5)", 0.13067784905433655, 1e-7 },
+		{ "turbulence(123.4, -56.7, 0.5, 0.05)", 0.4752712547779083, 1e-7 },
+		{ "atan2(0, 0)", 0, 0 }, { "Exp(-200)", 0, 0 },
+	};
+	err_rec e;
+	cal_prog *p = build("dummy = 0;", &e);
+	cal_state *s = cal_state_new(p, &e);
+	size_t i;
+
+	(void)unused;
+	for (i = 0; i < N(c); i++) {
+		double v = eval_ok(p, s, c[i].text);
+
+		if (!(fabs(v - c[i].want) <= c[i].tol)) {
+			print_error("'%s' = %.17g, Radiance %.17g\n", c[i].text, v, c[i].want);
+			fail();
+		}
+	}
+	cal_state_free(s);
+	cal_prog_free(p);
+}
+
+/* Function arguments, context marks, a last definition without ';'. */
+static void
+test_function_args(void **unused)
+{
+	static const expr_case c[] = {
+		{ "dot(va, vb)", 12 }, { "cross(1, va, vb)", 27 },
+		{ "cross(2, va, vb)", 6 }, { "cross(3, va, vb)", -13 },
+		{ "twice(square, 3)", 18 }, { "apply_twice(square, 3)", 18 },
+		{ "twice(poly`ctx, 1)", 12 }, { "last", 34 },
+		{ "tab_at(0.5)", 10 }, { "tab_at(1)", 10 }, { "tab_at(2.5)", 30 },
+		{ "tab_at(3.25)", 0.75 * 40 + 0.25 * 80 }, { "tab_at(4)", 80 },
+		{ "tab_at(7)", 80 }, { "tab`t12(0)", 4 },
+		{ "scaled", 6 }, { "scale`ctx", 2 }, { "`scale`ctx`", 2 },
+		{ "halve(3)", 1.5 }, { "halve`(3)", 1.5 },
+		{ "dot(vn, va)", 0.3 + 0.8 + 3 * 0.866 },
+	};
+	err_rec e;
+	cal_prog *p = cal_prog_new(NULL, &e);
+	cal_state *s;
+	size_t i;
+	double v = 0;
+
+	(void)unused;
+	assert_int_equal(cal_prog_add_ray_vars(p, &e), ERR_OK);
+	assert_int_equal(cal_prog_load_file(p, DATA "funcargs.cal", &e), ERR_OK);
+	assert_int_equal(cal_prog_link(p, &e), ERR_OK);
+	s = cal_state_new(p, &e);
+	cal_state_set(s, cal_prog_external(p, "Nx", &e), 0.3);
+	cal_state_set(s, cal_prog_external(p, "Ny", &e), 0.4);
+	cal_state_set(s, cal_prog_external(p, "Nz", &e), 0.866);
+	for (i = 0; i < N(c); i++) {
+		v = eval_ok(p, s, c[i].text);
+		if (!(fabs(v - c[i].want) <= 1e-14 * fmax(1.0, fabs(c[i].want)))) {
+			print_error("'%s' = %.17g, want %.17g\n", c[i].text, v, c[i].want);
+			fail();
+		}
+	}
+	/* a function that takes functions cannot be called with numbers */
+	assert_int_equal(cal_prog_function(p, "twice", 2, &e), ERR_INPUT);
+	assert_non_null(strstr(e.msg, "takes functions as arguments"));
+	/* a number where a function is wanted: a located reference error */
+	assert_int_equal(eval_status(p, s, "dot(1, va)", &e), ERR_INPUT);
+	assert_non_null(strstr(e.msg, "argument 1 of 'dot' must be the name of a function"));
+	assert_int_equal(eval_status(p, s, "dot(va, Nx)", &e), ERR_INPUT);
+	assert_non_null(strstr(e.msg, "argument 2 of 'dot'"));
+	assert_int_equal(eval_status(p, s, "twice(square + 1, 2)", &e), ERR_INPUT);
+	assert_int_equal(cal_prog_variable(p, "wrong_use", &e), ERR_INPUT);
+	assert_non_null(strstr(e.msg, "function 'square' used without arguments"));
+	/* too few arguments for the function given: at run time, located */
+	assert_int_equal(eval_status(p, s, "short_call", &e), ERR_INPUT);
+	assert_non_null(strstr(e.msg, "function 'two_args' takes 2 arguments, 1 given"));
+	assert_int_equal(e.line, 10);
+	/* recursion through a function argument keeps its budgets */
+	cal_state_free(s);
+	cal_prog_free(p);
+	p = build("inc(x) = x + 1;\nid(x) = x;\n"
+		"rec(f, n) = if(n, f(rec(f, n - 1)), 0);\n"
+		"fan(f, n) = if(n, f(fan(f, n - 1)) + f(fan(f, n - 1)), 1);\n"
+		"k : dot(inc, inc);\n", &e);
+	s = cal_state_new(p, &e);
+	assert_close(eval_ok(p, s, "rec(inc, 300)"), 300, 0, 0);
+	assert_close(eval_ok(p, s, "fan(id, 10)"), 1024, 0, 0);
+	assert_int_equal(eval_status(p, s, "rec(inc, 5000)", &e), ERR_LIMIT);
+	assert_int_equal(eval_status(p, s, "fan(id, 40)", &e), ERR_LIMIT);
+	assert_non_null(strstr(e.msg, "evaluation budget exceeded"));
+	assert_close(eval_ok(p, s, "k"), 2 * 2 + 3 * 3 + 4 * 4, 0, 0);
+	cal_state_free(s);
+	cal_prog_free(p);
+	/* a constant through a function of ray variables is refused */
+	p = cal_prog_new(NULL, &e);
+	assert_int_equal(cal_prog_add_ray_vars(p, &e), ERR_OK);
+	assert_int_equal(cal_prog_load_string(p, "k.cal", "k : dot(N, N);", &e), ERR_OK);
+	assert_int_equal(cal_prog_link(p, &e), ERR_INPUT);
+	assert_non_null(strstr(e.msg, "ray parameter used in constant expression 'k'"));
+	cal_prog_free(p);
+	/* the last definition needs no ';', in a file or a string */
+	p = build("a = 1;\nb = a + 1", &e);
+	s = cal_state_new(p, &e);
+	assert_close(eval_ok(p, s, "b"), 2, 0, 0);
+	cal_state_free(s);
+	cal_prog_free(p);
+}
+
+/*
+ * Input channels read as the ray variables ($1 = Dx .. $12 = S); output
+ * channels are rcalc's and refused.  Folding a known if() drops the branch
+ * not taken with any error in it.
+ */
+static void
+test_channels_and_folding(void **unused)
+{
+	err_rec e;
+	cal_prog *p = build("a = $1 + 10*$4 + 100*$12;\nfar = $13;\n"
+		"flag : 1;\nx = if(flag, 2, nowhere);\ny = if(-flag, nothing(1), 3);\n"
+		"z = if(flag, select(-0.5, 7, 8), 0);\n", &e);
+	cal_state *s = cal_state_new(p, &e);
+
+	(void)unused;
+	cal_state_set(s, cal_prog_external(p, "Dx", &e), 0.5);
+	cal_state_set(s, cal_prog_external(p, "Nx", &e), 2);
+	cal_state_set(s, cal_prog_external(p, "S", &e), 3);
+	assert_close(eval_ok(p, s, "a"), 0.5 + 20 + 300, 0, 0);
+	assert_int_equal(eval_status(p, s, "far", &e), ERR_INPUT);
+	assert_non_null(strstr(e.msg, "undefined variable '$13'"));
+	assert_close(eval_ok(p, s, "x"), 2, 0, 0);
+	assert_close(eval_ok(p, s, "y"), 3, 0, 0);
+	/* the only reference error left is far's, not the dropped branches' */
+	assert_int_equal(cal_prog_check(p, &e), ERR_INPUT);
+	assert_non_null(strstr(e.msg, "'$13'"));
+	/* select(-0.5, ..) rounds to 0, the count, as in Radiance */
+	assert_close(eval_ok(p, s, "z"), 2, 0, 0);
+	cal_state_free(s);
+	cal_prog_free(p);
+	p = cal_prog_new(NULL, &e);
+	assert_int_equal(cal_prog_load_string(p, "out.cal", "\n$1 = 2;\n", &e),
+		ERR_INPUT);
+	assert_int_equal(e.line, 2);
+	assert_non_null(strstr(e.msg, "output channel"));
+	assert_int_equal(cal_prog_load_string(p, "par.cal", "f($1) = 2;\n", &e),
+		ERR_INPUT);
+	cal_prog_free(p);
+}
+
+/* A redefinition warns as in Radiance, unless it repeats itself or
+ * replaces the library's. */
+static void
+test_redefinition_warning(void **unused)
+{
+	err_rec e;
+	cal_prog *p = cal_prog_new(NULL, &e);
+	const err_rec *w;
+
+	(void)unused;
+	assert_int_equal(cal_prog_load_string(p, "a.cal",
+		"c : 2;\nv = 3;\nsq(x) = x*x*1;\nsame : 4;\n", &e), ERR_OK);
+	assert_int_equal(cal_prog_load_string(p, "b.cal",
+		"\nc : 5;\nv = 3;\nsame : 4;\nv = 4;\nPI : 3;\n", &e), ERR_OK);
+	assert_int_equal(cal_prog_link(p, &e), ERR_OK);
+	assert_int_equal(cal_prog_warning_count(p), 2);
+	w = cal_prog_warning(p, 0);
+	assert_string_equal(w->file, "b.cal");
+	assert_int_equal(w->line, 2);
+	assert_non_null(strstr(w->msg, "constant 'c' redefined (was defined at a.cal:1)"));
+	w = cal_prog_warning(p, 1);
+	assert_int_equal(w->line, 5);
+	assert_non_null(strstr(w->msg, "'v' redefined (was defined at b.cal:3)"));
+	assert_null(strstr(w->msg, "constant"));
+	cal_prog_free(p);
 }
 
 static void
@@ -835,6 +1124,9 @@ test_stack_bound(void **unused)
 		/* a lazy argument forced through every level at the bottom */
 		{ "l(n) = m(n, n);\nm(n, a) = if(n, m(n - 1, a), a);", "l", 0, 0 },
 		{ "k(n) = if(n, sqrt(1 + k(n - 1)), 1);", "k", 0, 0 },
+		/* through a function argument at every level */
+		{ "pf(n) = pr(n, pinc);\npinc(x) = x + 1;\n"
+		  "pr(n, f) = if(n, f(pr(n - 1, f)), 0);", "pf", 0, 0 },
 	};
 	size_t bytes = cal_stack_bytes(NULL);
 	int i;
@@ -992,7 +1284,7 @@ static const bad_case malformed[] = {
 	{ "x = 1 + 2);\n", ERR_INPUT, 1, "expected ';' after the definition of 'x'" },
 	{ "x = );\n", ERR_INPUT, 1, "unbalanced parentheses" },
 	{ "x = 1\ny = 2;\n", ERR_INPUT, 2, "expected ';' after the definition of 'x', found 'y'" },
-	{ "x = 1", ERR_INPUT, 1, "found end of input" },
+	{ "x = 1 +", ERR_INPUT, 1, "found end of input" },
 	{ "\n\nf(a, b = a;\n", ERR_INPUT, 3, "expected ',' or ')' after a parameter" },
 	{ "f(a, 1) = a;\n", ERR_INPUT, 1, "expected a parameter name" },
 	{ "f(a, a) = a;\n", ERR_INPUT, 1, "parameter 'a' appears twice" },
@@ -1015,7 +1307,10 @@ static const bad_case malformed[] = {
 	{ "= 1;\n", ERR_INPUT, 1, "expected a definition, found '='" },
 	{ "3 = 1;\n", ERR_INPUT, 1, "expected a definition, found a number" },
 	{ "x 1;\n", ERR_INPUT, 1, "expected '=' or ':' after 'x'" },
-	{ "f(a) = a(1);\n", ERR_INPUT, 1, "parameter 'a' called as a function" },
+	{ "f(a`b) = 1;\n", ERR_INPUT, 1, "expected a parameter name" },
+	{ "f(`) = 1;\n", ERR_INPUT, 1, "bad name '`'" },
+	{ "x = 1`2;\n", ERR_INPUT, 1, "bad number" },
+	{ "x = ``;\n", ERR_INPUT, 1, "bad name '``'" },
 	{ "x = 1 +;\n", ERR_INPUT, 1, "expected an expression, found ';'" },
 	{ "x = 2^;\n", ERR_INPUT, 1, "expected an expression" },
 	{ "x = -;\n", ERR_INPUT, 1, "expected an expression" },
@@ -1385,6 +1680,16 @@ c_gauss(const ray *r, const double *l, double width)
 	return exp(-0.5 * num_sq(a / width)) / (2 * NUM_PI * width * width);
 }
 
+/* The same through Radiance's Exp (lobe.cal): 0 below -100. */
+static double
+c_gauss_Exp(const ray *r, const double *l, double width)
+{
+	double a = num_safe_acos(c_cos_mirror(r, l));
+	double x = -0.5 * num_sq(a / width);
+
+	return (x < -100 ? 0 : exp(x)) / (2 * NUM_PI * width * width);
+}
+
 static double
 c_phong(const ray *r, const double *l)
 {
@@ -1426,11 +1731,11 @@ test_lobe_file(void **unused)
 			l[3] = 1e-3;
 			cal_state_set_args(s, args5, 5);
 			assert_int_equal(cal_call(s, fg, l, 4, &v, &e), ERR_OK);
-			assert_close(v, c_gauss(&r[i], l, 0.12), 1e-300, 1e-13);
+			assert_close(v, c_gauss_Exp(&r[i], l, 0.12), 1e-300, 1e-13);
 			nonzero += v > 1e-3;
 			cal_state_set_args(s, args8, 8);
 			assert_int_equal(cal_call(s, fg, l, 4, &v, &e), ERR_OK);
-			assert_close(v, c_gauss(&r[i], l, 0.2), 1e-300, 1e-13);
+			assert_close(v, c_gauss_Exp(&r[i], l, 0.2), 1e-300, 1e-13);
 			assert_int_equal(cal_call(s, fp, l, 4, &v, &e), ERR_OK);
 			assert_close(v, c_phong(&r[i], l), 1e-300, 1e-12);
 			assert_int_equal(cal_call(s, fd, l, 4, &v, &e), ERR_OK);
@@ -1731,7 +2036,7 @@ test_threads(void **unused)
 
 			light_dir(k, l);
 			assert_true(a.out[i * 45 + k] == b.out[i * 45 + k]);
-			assert_close(a.out[i * 45 + k], c_gauss(&r[i], l, 0.09), 1e-300, 1e-13);
+			assert_close(a.out[i * 45 + k], c_gauss_Exp(&r[i], l, 0.09), 1e-300, 1e-13);
 		}
 	cal_prog_free(p);
 }
@@ -1747,6 +2052,11 @@ main(void)
 		cmocka_unit_test(test_builtins),
 		cmocka_unit_test(test_domain_errors),
 		cmocka_unit_test(test_library),
+		cmocka_unit_test(test_rayinit_names),
+		cmocka_unit_test(test_radiance_values),
+		cmocka_unit_test(test_function_args),
+		cmocka_unit_test(test_redefinition_warning),
+		cmocka_unit_test(test_channels_and_folding),
 		cmocka_unit_test(test_rand_noise),
 		cmocka_unit_test(test_args),
 		cmocka_unit_test(test_recursion),
