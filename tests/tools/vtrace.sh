@@ -192,6 +192,21 @@ check_bad "surfaces cannot be aliased" "void plastic m 0 0 5 1 1 1 0 0
 m sphere s 0 0 4 0 0 0 1
 void alias a s"
 
+# rayinit.cal's dot(v1, v2), with the built-in N and D and a vector of a
+# function file: the picture of the same bend written out by hand
+printf 'up(i) = select(i, 0, 0, 1);\nbend = 0.3*dot(N, D) + 0.1*dot(up, N)\n' \
+	> vec.cal
+printf 'void texfunc t 4 bend 0 0 vec.cal 0 0\n' > dot.rad
+printf 'void texfunc t 4 0.3*(Nx*Dx+Ny*Dy+Nz*Dz)+0.1*Nz 0 0 . 0 0\n' > hand.rad
+for f in dot hand; do
+	printf 't plastic p 0 0 5 .7 .3 .2 .05 .05\np sphere b 0 0 4 0 0 0 1\n' >> $f.rad
+	printf 'void light l 0 0 3 9 9 9\nl sphere lamp 0 0 4 1 -4 3 .2\n' >> $f.rad
+	vtrace -vp 1 -5 1 -vd 0 1 -.2 -x 16 -y 16 -o $f.hdr $f.rad ||
+		fail "texfunc with dot(v1, v2): $f"
+done
+pixels dot.hdr > pdot; pixels hand.hdr > phand
+cmp -s pdot phand || fail "dot(N, D) differs from the same sum by hand"
+
 # usage errors and missing files
 vtrace -x 0 -o u.hdr s.rad 2> err; [ $? -eq 1 ] || fail "-x 0 accepted"
 vtrace -bogus s.rad 2> err; [ $? -eq 1 ] || fail "unknown option accepted"
