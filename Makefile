@@ -10,7 +10,8 @@
 #   make fuzz       libFuzzer harnesses (clang), FUZZ_S seconds each
 #   make demo       standard readings of example materials into out/
 #   make bench      accuracy-versus-cost tables
-#   make compat     vtrace's ray mode against Radiance's rtrace, when
+#   make compat     vtrace's ray mode against rtrace and the .cal evaluator
+#                   against rcalc on Radiance's library, when
 #                   Radiance is on PATH (nothing otherwise)
 #   make figures    data and plots into out/figures
 #   make install    tools, library, headers, gonio.pc, man pages, cal/;
@@ -279,10 +280,12 @@ install-check: all
 regress: $(BINS)
 	@if [ -x scripts/regress ]; then scripts/regress $(BUILD) check; fi
 
-# vtrace -rays against rtrace ray by ray; says so and does nothing without
-# Radiance on PATH (make check never needs it).
-compat: $(BINS)
+# vtrace -rays against rtrace ray by ray, and the .cal evaluator against
+# rcalc and rtrace on Radiance's own function library; says so and does
+# nothing without Radiance on PATH (make check never needs it).
+compat: $(BINS) $(BUILD)/tests/caleval
 	@scripts/compat $(BUILD)
+	@scripts/calcompat $(BUILD)
 
 bless: $(BINS)
 	@scripts/regress $(BUILD) bless
