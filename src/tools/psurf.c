@@ -85,8 +85,7 @@ psurf_main(int argc, char **argv)
 	gen_grid gr;
 	err_rec e;
 	long m, n, i, j, id = 1;
-	int rc, smooth = 0, nops;
-	char **ops = NULL;
+	int rc, smooth = 0, done;
 	tool_opt opts[TOOL_GEN_OPTS + 1];
 	const tool_cmd cmd = { .prog = prog,
 		.operands = "material name 'x(s,t)' 'y(s,t)' 'z(s,t)' m n",
@@ -94,18 +93,15 @@ psurf_main(int argc, char **argv)
 		"language as Radiance polygons over an m by n grid of s and t in "
 		"[0, 1].", .shared = opts, .lead = 7, .min_ops = 7, .max_ops = 7 };
 
+	const tool_gen_start start = { .cmd = &cmd, .params = params,
+		.nparam = 2, .off = off, .smooth = &smooth, .smooth_help =
+		"Triangles whose shading normals a texfunc with smooth.cal "
+		"interpolates.", .opts = opts };
+
 	err_clear(&e);
-	memset(&g, 0, sizeof g);
-	if ((rc = tool_gen_init(&g, params, 2, &e)) != ERR_OK)
-		goto fail;
-	tool_gen_opts(&g, off, &smooth, "Triangles whose shading normals a "
-	    "texfunc with smooth.cal interpolates.", opts);
-	if ((rc = tool_parse(&cmd, argc, argv, &ops, &nops)) != 0) {
-		tool_gen_free(&g);
-		return rc == TOOL_DONE ? tool_close_stdout(prog) : rc;
-	}
-	free(ops);
-	rc = tool_gen_names(argv[1], argv[2], &e);
+	rc = tool_gen_begin(&g, &start, argc, argv, &done, &e);
+	if (done >= 0)
+		return done;
 	if (rc == ERR_OK)
 		rc = parse_long(argv[6], "m", 1, MAX_GRID, &m, &e);
 	if (rc == ERR_OK)

@@ -58,8 +58,7 @@ revolve_main(int argc, char **argv)
 	tool_gen g;
 	err_rec e;
 	long nseg, i;
-	int rc, smooth = 0, tex, nops;
-	char **ops = NULL;
+	int rc, smooth = 0, tex, done;
 	tool_opt opts[TOOL_GEN_OPTS + 1];
 	const tool_cmd cmd = { .prog = prog,
 		.operands = "material name 'z(t)' 'r(t)' nseg", .about = "A "
@@ -68,18 +67,16 @@ revolve_main(int argc, char **argv)
 		"language, t in [0, 1] in nseg steps.", .shared = opts,
 		.lead = 5, .min_ops = 5, .max_ops = 5 };
 
+	const tool_gen_start start = { .cmd = &cmd, .params = params,
+		.nparam = 1, .off = off, .smooth = &smooth, .smooth_help =
+		"Smoothed shading: a texfunc (revsmooth.cal) per step turns the "
+		"normal into its neighbours', except across creases.",
+		.opts = opts };
+
 	err_clear(&e);
-	if ((rc = tool_gen_init(&g, params, 1, &e)) != ERR_OK)
-		goto fail;
-	tool_gen_opts(&g, off, &smooth, "Smoothed shading: a texfunc "
-	    "(revsmooth.cal) per step turns the normal into its neighbours', "
-	    "except across creases.", opts);
-	if ((rc = tool_parse(&cmd, argc, argv, &ops, &nops)) != 0) {
-		tool_gen_free(&g);
-		return rc == TOOL_DONE ? tool_close_stdout(prog) : rc;
-	}
-	free(ops);
-	rc = tool_gen_names(argv[1], argv[2], &e);
+	rc = tool_gen_begin(&g, &start, argc, argv, &done, &e);
+	if (done >= 0)
+		return done;
 	if (rc == ERR_OK)
 		rc = parse_long(argv[5], "nseg", 1, MAX_SEGMENTS, &nseg, &e);
 	if (rc == ERR_OK)

@@ -78,6 +78,7 @@ typedef struct tool_gen {
 	int var[TOOL_GEN_MAX];  /* the expressions, as variables */
 	const char *name[TOOL_GEN_MAX]; /* and their names, for messages */
 	int nexpr;
+	const char *tool;       /* prints the program's warnings, when set */
 } tool_gen;
 
 /* A program with the library, the parameters declared and RAYPATH set. */
@@ -93,6 +94,25 @@ void tool_gen_opts(tool_gen *g, double off[3], int *smooth,
 /* The material and the name of the output must be words a scene reader
  * reads back (radw_check_word). */
 int tool_gen_names(const char *material, const char *name, err_rec *e);
+/*
+ * The start both generators share: g's program with the parameters, the
+ * option table (opts: TOOL_GEN_OPTS + 1 entries, the cmd's shared table),
+ * the command line and the material and name operands (argv[1], argv[2]).
+ * When the command line ends the run (help, a usage error) g is freed and
+ * *done is the exit status; else *done is -1 and the status says whether
+ * to go on (on an error g is for the caller to free).
+ */
+typedef struct tool_gen_start {
+	const tool_cmd *cmd;
+	const char *const *params;
+	int nparam;
+	double *off;
+	int *smooth;
+	const char *smooth_help;
+	tool_opt *opts;
+} tool_gen_start;
+int tool_gen_begin(tool_gen *g, const tool_gen_start *start, int argc,
+	char **argv, int *done, err_rec *e);
 /* Add the expressions (named for messages; the names must outlive g),
  * link, make the state. */
 int tool_gen_finish(tool_gen *g, const char *const *exprs,

@@ -75,9 +75,33 @@ tool_gen_opts(tool_gen *g, double off[3], int *smooth, const char *smooth_help,
 int
 tool_gen_names(const char *material, const char *name, err_rec *e)
 {
-	int rc = radw_check_word("material", material, e);
+	/* the material is the modifier of every primitive written, the name
+	   the start of each one's identifier */
+	int rc = radw_check_word("material identifier", material, e);
 
-	return rc != ERR_OK ? rc : radw_check_word("name", name, e);
+	return rc != ERR_OK ? rc : radw_check_word("identifier", name, e);
+}
+
+int
+tool_gen_begin(tool_gen *g, const tool_gen_start *start, int argc,
+	char **argv, int *done, err_rec *e)
+{
+	char **ops = NULL;
+	int rc, nops;
+
+	*done = -1;
+	if ((rc = tool_gen_init(g, start->params, start->nparam, e)) != ERR_OK)
+		return rc;
+	g->tool = start->cmd->prog;
+	tool_gen_opts(g, start->off, start->smooth, start->smooth_help,
+		start->opts);
+	if ((rc = tool_parse(start->cmd, argc, argv, &ops, &nops)) != 0) {
+		tool_gen_free(g);
+		*done = rc == TOOL_DONE ? tool_close_stdout(start->cmd->prog) : rc;
+		return ERR_OK;
+	}
+	free(ops);
+	return tool_gen_names(argv[1], argv[2], e);
 }
 
 int
@@ -123,6 +147,14 @@ tool_gen_finish(tool_gen *g, const char *const *exprs,
 	g->st = cal_state_new(g->prog, e);
 	if (g->st == NULL)
 		return e->code ? e->code : ERR_NOMEM;
+	/* what the program noticed: extra arguments, redefinitions */
+	for (i = 0; g->tool != NULL &&
+	    i < (int)cal_prog_warning_count(g->prog); i++) {
+		const err_rec *w = cal_prog_warning(g->prog, (size_t)i);
+
+		fprintf(stderr, "%s: %s:%ld: warning: %s\n", g->tool, w->file,
+			w->line, w->msg);
+	}
 	return ERR_OK;
 }
 

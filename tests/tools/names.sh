@@ -47,10 +47,10 @@ bad "w.cal:1: r(t) expression at t = 0: compute error" \
 	revolve m v 't' 'w(t)' 2 -f w.cal
 
 # a material or name vtrace would not read back is refused
-bad "material 'a b' contains whitespace" revolve 'a b' v 't' '1' 2
-bad "name 'v" revolve m 'v
+bad "material identifier 'a b' contains whitespace" revolve 'a b' v 't' '1' 2
+bad "revolve: identifier 'v" revolve m 'v
 w' 't' '1' 2
-bad "name 'p q' contains whitespace" psurf m 'p q' 's' 't' '0' 2 2
-bad "material 'x!' contains whitespace, a quote or '!'" psurf 'x!' p 's' 't' '0' 2 2
+bad "psurf: identifier 'p q' contains whitespace" psurf m 'p q' 's' 't' '0' 2 2
+bad "material identifier 'x!' contains whitespace, a quote or '!'" psurf 'x!' p 's' 't' '0' 2 2
 
 [ $fails -eq 0 ]

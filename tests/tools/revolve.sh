@@ -79,4 +79,13 @@ revolve m x 't' 't' 2 -translate 1 2 3 -smooth | sed 1d > new.rad &&
 	fail "old -t -s"
 help_lists revolve -e -f -translate -smooth
 
+# a constant redefined by -e: a warning with both places, as in Radiance;
+# the later value is the one used
+printf 'R : 1;\n' > r1.cal
+revolve m v 't' 'R' 1 -f r1.cal -e 'R : 2;' > red.rad 2> err ||
+	fail "redefined constant: $(cat err)"
+grep -q "^revolve: -e expression:1: warning: constant 'R' redefined (was defined at .*r1.cal:1)$" err ||
+	fail "redefined constant warning: $(cat err)"
+grep -q '^	2$' red.rad || fail "redefined constant: the radius is not 2"
+
 [ $fails -eq 0 ]
