@@ -182,7 +182,9 @@ int cal_prog_add_ray_vars(cal_prog *prog, err_rec *err);
 /* Compile and freeze; warnings (cal_prog_warning) are collected here. */
 int cal_prog_link(cal_prog *prog, err_rec *err);
 
-/* Report the first reference error in any definition (strict check). */
+/* Report the first reference error in any definition of the inputs
+ * loaded (strict check; the library's ray functions may lack their ray
+ * variables, and a branch folded away no longer counts). */
 int cal_prog_check(const cal_prog *prog, err_rec *err);
 
 /*

@@ -61,18 +61,12 @@ eval_status(cal_prog *p, cal_state *s, const char *text, err_rec *e)
 
 typedef struct { const char *text; double want; } expr_case;
 
+/* Every case of a table in s, to 1e-14 relative. */
 static void
-run_table(const expr_case *c, size_t n, const char *defs)
+check_table(cal_prog *p, cal_state *s, const expr_case *c, size_t n)
 {
-	err_rec e;
-	cal_prog *p = build(defs, &e);
-	cal_state *s = cal_state_new(p, &e);
 	size_t i;
 
-	assert_non_null(s);
-	cal_state_set(s, cal_prog_external(p, "x", &e), 3);
-	cal_state_set(s, cal_prog_external(p, "y", &e), 2);
-	cal_state_set(s, cal_prog_external(p, "z", &e), 4);
 	for (i = 0; i < n; i++) {
 		double v = eval_ok(p, s, c[i].text);
 
@@ -81,6 +75,20 @@ run_table(const expr_case *c, size_t n, const char *defs)
 			fail();
 		}
 	}
+}
+
+static void
+run_table(const expr_case *c, size_t n, const char *defs)
+{
+	err_rec e;
+	cal_prog *p = build(defs, &e);
+	cal_state *s = cal_state_new(p, &e);
+
+	assert_non_null(s);
+	cal_state_set(s, cal_prog_external(p, "x", &e), 3);
+	cal_state_set(s, cal_prog_external(p, "y", &e), 2);
+	cal_state_set(s, cal_prog_external(p, "z", &e), 4);
+	check_table(p, s, c, n);
 	cal_state_free(s);
 	cal_prog_free(p);
 }
@@ -589,14 +597,7 @@ test_rayinit_names(void **unused)
 	for (i = 0; i < N(ray); i++)
 		cal_state_set(s, cal_prog_external(p, ray[i].name, &e), ray[i].v);
 	cal_state_set_args(s, args, 6);
-	for (i = 0; i < N(c); i++) {
-		double v = eval_ok(p, s, c[i].text);
-
-		if (!(fabs(v - c[i].want) <= 1e-14 * fmax(1.0, fabs(c[i].want)))) {
-			print_error("'%s' = %.17g, want %.17g\n", c[i].text, v, c[i].want);
-			fail();
-		}
-	}
+	check_table(p, s, c, N(c));
 	/* noise3a/b/c and noise3d are the partials; turbulence sums octaves */
 	assert_close(eval_ok(p, s, "noise3a(.3, .6, .9)"),
 		eval_ok(p, s, "noise3x(.3, .6, .9)"), 0, 0);
@@ -691,8 +692,6 @@ test_function_args(void **unused)
 	err_rec e;
 	cal_prog *p = cal_prog_new(NULL, &e);
 	cal_state *s;
-	size_t i;
-	double v = 0;
 
 	(void)unused;
 	assert_int_equal(cal_prog_add_ray_vars(p, &e), ERR_OK);
@@ -702,13 +701,7 @@ test_function_args(void **unused)
 	cal_state_set(s, cal_prog_external(p, "Nx", &e), 0.3);
 	cal_state_set(s, cal_prog_external(p, "Ny", &e), 0.4);
 	cal_state_set(s, cal_prog_external(p, "Nz", &e), 0.866);
-	for (i = 0; i < N(c); i++) {
-		v = eval_ok(p, s, c[i].text);
-		if (!(fabs(v - c[i].want) <= 1e-14 * fmax(1.0, fabs(c[i].want)))) {
-			print_error("'%s' = %.17g, want %.17g\n", c[i].text, v, c[i].want);
-			fail();
-		}
-	}
+	check_table(p, s, c, N(c));
 	/* a function that takes functions cannot be called with numbers */
 	assert_int_equal(cal_prog_function(p, "twice", 2, &e), ERR_INPUT);
 	assert_non_null(strstr(e.msg, "takes functions as arguments"));
