@@ -70,256 +70,301 @@ struct result {
 	coat_energy energy;     /* albedo of the material, and the base's scale */
 };
 
-static void
-usage(FILE *fp)
+/* -C mirror, -r alpha, -g20/-g60/-g85 gloss: one clear coat. */
+static int
+set_coat(struct options *o, const char *opt, int form, err_rec *e)
 {
-	fprintf(fp,
-"usage: %s [-f pchip,quad,lngamma|all] [-a angles|all] [-w white] [-p primaries]\n"
-"       [-n white|peak] [-c hold|none] [-s pattern] [-x pattern] [-z]\n"
-"       [-illum angles] [-columns names]\n"
-"       [-C mirror | -r alpha | -g20|-g60|-g85 gloss] [-i ior] [-t sum|through|bare]\n"
-"       [-H | -m | -curve step | -polar theta | -o file.rad [-M name]] [file ...]\n"
-"  -f  interpolants: monotone cubic in ln gamma (pchip), the paper's quadratic\n"
-"      in gamma (quad), quadratic in ln gamma (lngamma); comma-separated, or\n"
-"      all (default pchip,quad for reports, pchip for tables and materials)\n"
-"  -a  fit angles, comma-separated, or all (default: every positive angle,\n"
-"      hold-out by leaving one out)\n"
-"  -w  CIELAB white: %s (default: the white of the\n"
-"      column headers, e.g. L* (D65/10), else d65/2)\n"
-"  -p  RGB primaries: srgb, radiance (default srgb)\n"
-"  -n  base-coat normalisation: white (the paper's, default) or peak\n"
-"  -c  beyond a stationary point: hold or none (default hold)\n"
-"  -s  only samples matching the pattern (repeatable)\n"
-"  -x  leave out samples matching the pattern (repeatable)\n"
-"  -z  skip out-of-plane geometries (e.g. 45as25az90) with a warning\n"
-"  -illum  only samples at these illumination angles (comma-separated,\n"
-"      repeatable)\n"
-"  -columns  the columns of a table without a header, comma-separated\n"
-"      (e.g. sample,geometry,L,a,b or name,illum,aspec,L,C,h)\n"
-"  -H  human-readable output instead of tab-separated\n"
-"  -m  mean hold-out errors per interpolant and angle only\n"
-"  -C mirror  clear coat with a smooth (Fresnel mirror) first surface\n"
-"  -r  clear coat with a glossy first surface of RMS slope alpha\n"
-"  -g20, -g60, -g85  glossy clear coat whose first surface reads this gloss\n"
-"  -i  index of the clear coat (default 1.5)\n"
-"  -t  base coat under the coat: sum, through or bare (default through)\n"
-"  -curve  table of the fitted curves every step degrees, with the readings\n"
-"  -polar  table of the BRDF in the plane of incidence at this illumination\n"
-"  -o  write Radiance BRTDfunc materials to the file (- for stdout)\n"
-"  -M  material name (one sample; default: the sample name)\n"
-"  -defaults  print the settings and exit\n",
-		prog, lab_white_names());
+	if (o->coat != 0 && !(form == 1 && o->coat == 1))
+		return err_set(e, ERR_INPUT, "%s: one clear coat only (-C, -r, -g20, "
+			"-g60, -g85)", opt);
+	o->coat = form;
+	return ERR_OK;
+}
+
+static int
+opt_mirror(const tool_opt *t, char **arg, err_rec *e)
+{
+	if (strcmp(arg[1], "mirror") != 0)
+		return err_set(e, ERR_INPUT, "-C: unknown coat '%s' (known: mirror; "
+			"-r or -g20 for a glossy one)", arg[1]);
+	return set_coat(t->dest, t->name, 1, e);
+}
+
+static int
+opt_alpha(const tool_opt *t, char **arg, err_rec *e)
+{
+	struct options *o = t->dest;
+	int rc = parse_real(arg[1], t->name, COAT_ALPHA_MIN, COAT_ALPHA_MAX,
+		&o->alpha, e);
+
+	return rc != ERR_OK ? rc : set_coat(o, t->name, 2, e);
 }
 
 /* -g20, -g60, -g85: a glossy coat given by its D523 reading */
 static int
-is_gloss_option(const char *a)
+opt_gloss(const tool_opt *t, char **arg, err_rec *e)
 {
-	return strcmp(a, "-g20") == 0 || strcmp(a, "-g60") == 0 ||
-		strcmp(a, "-g85") == 0;
+	struct options *o = t->dest;
+	char id[16];
+	int rc = parse_real(arg[1], t->name, 0.01, 2000, &o->gloss, e);
+
+	if (rc != ERR_OK || (rc = set_coat(o, t->name, 2, e)) != ERR_OK)
+		return rc;
+	snprintf(id, sizeof id, "d523-%s", t->name + 2);
+	o->gloss_ins = meter_instrument_find(id);
+	return ERR_OK;
 }
 
 static int
-coat_twice(const char *opt)
+opt_kinds(const tool_opt *t, char **arg, err_rec *e)
 {
-	fprintf(stderr, "%s: %s: one clear coat only (-C, -r, -g20, -g60, -g85)\n",
-		prog, opt);
-	return 1;
+	struct options *o = t->dest;
+	int rc = flop_kind_list(arg[1], o->kinds, &o->nkinds, e);
+
+	if (rc != ERR_OK)
+		err_prefix(e, "%s", t->name);
+	o->kinds_given = 1;
+	return rc;
 }
 
 static int
-parse_options(int argc, char **argv, struct options *o, int *first_file)
+opt_angles(const tool_opt *t, char **arg, err_rec *e)
 {
-	int i;
+	struct options *o = t->dest;
+	int rc;
+
+	if (strcmp(arg[1], "all") == 0) {
+		o->nangles = 0;
+		return ERR_OK;
+	}
+	if ((rc = parse_real_list(arg[1], t->name, -90, 180, o->angles,
+	    FLOP_MAX_ANGLES, &o->nangles, e)) != ERR_OK)
+		return rc;
+	if (o->nangles < 2)
+		return err_set(e, ERR_INPUT, "%s: at least 2 angles are needed",
+			t->name);
+	return ERR_OK;
+}
+
+static int
+opt_illum(const tool_opt *t, char **arg, err_rec *e)
+{
+	struct options *o = t->dest;
+	int n, rc = parse_real_list(arg[1], t->name, 0, 90, o->illums + o->nillums,
+		FLOP_MAX_ANGLES - o->nillums, &n, e);
+
+	if (rc == ERR_OK)
+		o->nillums += n;
+	return rc;
+}
+
+static int
+opt_white(const tool_opt *t, char **arg, err_rec *e)
+{
+	struct options *o = t->dest;
+	double xyz[3];
+
+	if (lab_white_lookup(arg[1], xyz, e) != ERR_OK) {
+		err_prefix(e, "%s", t->name);
+		return ERR_INPUT;
+	}
+	o->white = arg[1];
+	o->white_given = 1;
+	return ERR_OK;
+}
+
+static int
+opt_primaries(const tool_opt *t, char **arg, err_rec *e)
+{
+	const lab_primaries *p;
+
+	if (lab_primaries_lookup(arg[1], &p, e) != ERR_OK) {
+		err_prefix(e, "%s", t->name);
+		return ERR_INPUT;
+	}
+	*(const char **)t->dest = arg[1];
+	return ERR_OK;
+}
+
+static int
+opt_base(const tool_opt *t, char **arg, err_rec *e)
+{
+	if (coat_ss_lookup(arg[1], t->dest, e) != ERR_OK) {
+		err_prefix(e, "%s", t->name);
+		return ERR_INPUT;
+	}
+	return ERR_OK;
+}
+
+static int
+opt_name(const tool_opt *t, char **arg, err_rec *e)
+{
+	if (arg[1][0] == '\0' || strpbrk(arg[1], " \t\n\r") != NULL)
+		return err_set(e, ERR_INPUT, "%s: material name '%s' must be one "
+			"word", t->name, arg[1]);
+	*(const char **)t->dest = arg[1];
+	return ERR_OK;
+}
+
+static void
+print_defaults(const struct options *o)
+{
+	int k;
+
+	printf("-interp ");
+	for (k = 0; k < o->nkinds; k++)
+		printf("%s%s", k ? "," : "", flop_kind_name(o->kinds[k]));
+	printf(" -angles ");
+	if (o->nangles == 0)
+		printf("all");
+	for (k = 0; k < o->nangles; k++)
+		printf("%s%g", k ? "," : "", o->angles[k]);
+	printf(" -white %s -primaries %s -norm %s -c %s -ior %g -base %s\n",
+		o->white, o->primaries, o->norm == FLOP_NORM_PEAK ? "peak" : "white",
+		o->clamp == FLOP_CLAMP_HOLD ? "hold" : "none", o->ior,
+		coat_ss_name(o->ss));
+}
+
+#define OLD(old, new) { .name = old, .kind = TOOL_OLD, .new_name = new }
+
+/* 0 to go on with the operands in *files, TOOL_DONE after -h or
+ * -defaults, or an exit status after a message. */
+static int
+parse_options(int argc, char **argv, struct options *o, char ***files,
+	int *nfiles)
+{
+	static const char *const norms[] = { "white", "peak", NULL };
+	static const int norm_values[] = { FLOP_NORM_WHITE, FLOP_NORM_PEAK };
+	static const char *const clamps[] = { "hold", "none", NULL };
+	static const int clamp_values[] = { FLOP_CLAMP_HOLD, FLOP_CLAMP_NONE };
+	int defaults = 0, rc;
+	tool_opt opts[] = {
+		{ .name = "-interp", .kind = TOOL_CALL, .nval = 1, .fn = opt_kinds,
+		  .dest = o, .metavar = "pchip,quad,lngamma|all", .help = "The "
+		  "interpolants: a monotone cubic in ln g (pchip), the paper's "
+		  "quadratic in g (quad), a quadratic in ln g (lngamma); default "
+		  "pchip,quad for the fit tables, pchip for -curve, -polar and -o "
+		  "(which take the first one named)." },
+		{ .name = "-angles", .kind = TOOL_CALL, .nval = 1, .fn = opt_angles,
+		  .dest = o, .metavar = "g,...|all", .help = "The fit angles; "
+		  "default all: every positive angle, scored by leaving one out." },
+		{ .name = "-c", .kind = TOOL_CHOICE, .dest = &o->clamp,
+		  .choices = clamps, .values = clamp_values, .metavar = "hold|none", .help = "What a "
+		  "quadratic does beyond a stationary point inside the fitted "
+		  "range: hold its value (the paper's clamp, default) or not." },
+		{ .name = "-white", .kind = TOOL_CALL, .nval = 1, .fn = opt_white,
+		  .dest = o, .metavar = "white", .help = "The CIELAB white (d65/2, "
+		  "d65/10, d50/2, d50/10; default: the white the column headers "
+		  "name, else d65/2)." },
+		{ .name = "-primaries", .kind = TOOL_CALL, .nval = 1,
+		  .fn = opt_primaries, .dest = &o->primaries,
+		  .metavar = "srgb|radiance", .help = "The RGB primaries of the "
+		  "base coat (default srgb)." },
+		{ .name = "-norm", .kind = TOOL_CHOICE, .dest = &o->norm,
+		  .choices = norms, .values = norm_values, .metavar = "white|peak", .help = "The base coat's "
+		  "normalisation: a perfect diffuser's reflection of the source "
+		  "(the paper's, default) or the brightest channel (gonio's)." },
+		{ .name = "-select", .kind = TOOL_STRINGS, .dest = o->include,
+		  .seen = &o->ninclude, .max = MAX_PATTERNS, .metavar = "pattern",
+		  .help = "Only the samples whose name matches the shell pattern "
+		  "(repeatable)." },
+		{ .name = "-exclude", .kind = TOOL_STRINGS, .dest = o->exclude,
+		  .seen = &o->nexclude, .max = MAX_PATTERNS, .metavar = "pattern",
+		  .help = "Leave out the samples whose name matches (repeatable)." },
+		{ .name = "-illum", .kind = TOOL_CALL, .nval = 1, .fn = opt_illum,
+		  .dest = o, .metavar = "angles", .help = "Only the samples at these "
+		  "illumination angles, comma-separated (repeatable)." },
+		{ .name = "-z", .kind = TOOL_FLAG, .dest = &o->skip_out_of_plane,
+		  .help = "Skip out-of-plane geometries (45as25az90) with a warning "
+		  "instead of refusing them." },
+		{ .name = "-columns", .kind = TOOL_STRING, .dest = &o->columns,
+		  .metavar = "names", .help = "The columns of a table without a "
+		  "header, comma-separated (sample,geometry,L,a,b or "
+		  "name,illum,aspec,L,C,h)." },
+		{ .name = "-C", .kind = TOOL_CALL, .nval = 1, .fn = opt_mirror,
+		  .dest = o, .metavar = "mirror", .help = "A clear coat with a "
+		  "smooth first surface (a Fresnel mirror)." },
+		{ .name = "-r", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
+		  .fn = opt_alpha, .dest = o, .metavar = "alpha", .help = "A clear "
+		  "coat with a glossy first surface of RMS slope alpha." },
+		{ .name = "-g20", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
+		  .fn = opt_gloss, .dest = o, .metavar = "gloss", .help = "A glossy "
+		  "clear coat whose first surface reads this 20 degree gloss." },
+		{ .name = "-g60", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
+		  .fn = opt_gloss, .dest = o, .metavar = "gloss", .help = "The same "
+		  "by its 60 degree gloss." },
+		{ .name = "-g85", .kind = TOOL_CALL, .nval = 1, .numbers = 1,
+		  .fn = opt_gloss, .dest = o, .metavar = "gloss", .help = "The same "
+		  "by its 85 degree gloss." },
+		{ .name = "-ior", .kind = TOOL_REAL, .nval = 1, .lo = COAT_IOR_MIN,
+		  .hi = COAT_IOR_MAX, .dest = &o->ior, .metavar = "ior",
+		  .help = "The clear coat's index (default 1.5)." },
+		{ .name = "-base", .kind = TOOL_CALL, .nval = 1, .fn = opt_base,
+		  .dest = &o->ss, .metavar = "sum|through|bare", .help = "How the "
+		  "readings' base coat lies under the clear coat (default "
+		  "through: the readings are of the coated panel)." },
+		{ .name = "-H", .kind = TOOL_FLAG, .dest = &o->human,
+		  .help = "Human-readable output instead of the tab-separated "
+		  "table." },
+		{ .name = "-summary", .kind = TOOL_FLAG, .dest = &o->summary,
+		  .help = "Only the hold-out errors pooled per interpolant and "
+		  "angle." },
+		{ .name = "-curve", .kind = TOOL_REAL, .nval = 1, .lo = 1e-3,
+		  .hi = 90, .dest = &o->curve_step, .metavar = "step",
+		  .help = "A table of the readings and the fitted curves every step "
+		  "degrees." },
+		{ .name = "-polar", .kind = TOOL_REAL, .nval = 1, .lo = 0, .hi = 89,
+		  .dest = &o->polar_theta, .seen = &o->polar, .metavar = "theta",
+		  .help = "A table of the BRDF in the plane of incidence for light "
+		  "at theta degrees." },
+		{ .name = "-o", .kind = TOOL_STRING, .dest = &o->output,
+		  .metavar = "file.rad", .help = "Write Radiance BRTDfunc materials "
+		  "to the file (- for standard output) instead of the table." },
+		{ .name = "-M", .kind = TOOL_CALL, .nval = 1, .fn = opt_name,
+		  .dest = &o->mat_name, .metavar = "name", .help = "The material's "
+		  "name (one sample; default the sample's)." },
+		{ .name = "-defaults", .kind = TOOL_FLAG, .dest = &defaults,
+		  .help = "Print the settings, as options, and exit." },
+		OLD("-f", "-interp"), OLD("-a", "-angles"), OLD("-w", "-white"),
+		OLD("-p", "-primaries"), OLD("-n", "-norm"), OLD("-s", "-select"),
+		OLD("-x", "-exclude"), OLD("-i", "-ior"), OLD("-t", "-base"),
+		OLD("-m", "-summary"),
+		{ .name = NULL }
+	};
+	const tool_cmd cmd = { .prog = "flopfit", .operands = "[file ...]",
+		.about = "Fit multi-angle CIELAB readings of effect paint: "
+		"interpolants, flop index, hold-out errors, tables for plotting "
+		"and Radiance materials.", .opts = opts, .max_ops = -1,
+		.more = "Input comes from the files, or from standard input when "
+		"there are none or a file is -." };
 
 	memset(o, 0, sizeof *o);
 	/* reports compare the default with the paper's interpolant */
 	o->kinds[0] = FLOP_PCHIP;
 	o->kinds[1] = FLOP_QUAD;
 	o->nkinds = 2;
-	o->nangles = 0;
 	o->white = "d65/2";
 	o->primaries = "srgb";
 	o->norm = FLOP_NORM_WHITE;     /* the paper's */
 	o->clamp = FLOP_CLAMP_HOLD;
 	o->ior = 1.5;
 	o->ss = COAT_SS_THROUGH;
-	for (i = 1; i < argc && argv[i][0] == '-' && argv[i][1] != '\0'; i++) {
-		const char *a = argv[i], *v = NULL;
-		err_rec e;
-
-		err_clear(&e);
-		if (strcmp(a, "--") == 0) {
-			i++;
-			break;
-		} else if (strcmp(a, "-h") == 0) {
-			usage(stdout);
-			return -1;
-		} else if (strcmp(a, "-defaults") == 0) {
-			printf("-f ");
-			for (int k = 0; k < o->nkinds; k++)
-				printf("%s%s", k ? "," : "", flop_kind_name(o->kinds[k]));
-			printf(" -a ");
-			if (o->nangles == 0)
-				printf("all");
-			for (int k = 0; k < o->nangles; k++)
-				printf("%s%g", k ? "," : "", o->angles[k]);
-			printf(" -w %s -p %s -n %s -c %s -i %g -t %s\n", o->white,
-				o->primaries, o->norm == FLOP_NORM_PEAK ? "peak" : "white",
-				o->clamp == FLOP_CLAMP_HOLD ? "hold" : "none", o->ior,
-				coat_ss_name(o->ss));
-			return -1;
-		} else if (strcmp(a, "-H") == 0) {
-			o->human = 1;
-		} else if (strcmp(a, "-m") == 0) {
-			o->summary = 1;
-		} else if (strcmp(a, "-z") == 0) {
-			o->skip_out_of_plane = 1;
-		} else if (((strchr("fawpncsxoMCrit", a[1]) != NULL && a[2] == '\0')
-		    || strcmp(a, "-curve") == 0 || strcmp(a, "-polar") == 0 ||
-		    strcmp(a, "-illum") == 0 || strcmp(a, "-columns") == 0 ||
-		    is_gloss_option(a)) &&
-		    (v = tool_next(prog, argc, argv, &i)) == NULL) {
-			return 1;
-		} else if (strcmp(a, "-illum") == 0) {
-			int n;
-
-			if (parse_real_list(v, "-illum", 0, 90, o->illums + o->nillums,
-			    FLOP_MAX_ANGLES - o->nillums, &n, &e) != ERR_OK)
-				return tool_fail(prog, &e);
-			o->nillums += n;
-		} else if (strcmp(a, "-columns") == 0) {
-			o->columns = v;
-		} else if (strcmp(a, "-curve") == 0) {
-			if (parse_real(v, "-curve", 1e-3, 90, &o->curve_step, &e) != ERR_OK)
-				return tool_fail(prog, &e);
-		} else if (strcmp(a, "-polar") == 0) {
-			if (parse_real(v, "-polar", 0, 89, &o->polar_theta, &e) != ERR_OK)
-				return tool_fail(prog, &e);
-			o->polar = 1;
-		} else if (strcmp(a, "-o") == 0) {
-			o->output = v;
-		} else if (strcmp(a, "-M") == 0) {
-			if (v[0] == '\0' || strpbrk(v, " \t\n\r") != NULL) {
-				fprintf(stderr, "%s: -M: material name '%s' must be one "
-					"word\n", prog, v);
-				return 1;
-			}
-			o->mat_name = v;
-		} else if (strcmp(a, "-C") == 0) {
-			if (strcmp(v, "mirror") != 0) {
-				fprintf(stderr, "%s: -C: unknown coat '%s' (known: mirror; "
-					"-r or -g20 for a glossy one)\n", prog, v);
-				return 1;
-			}
-			if (o->coat != 0 && o->coat != 1)
-				return coat_twice(a);
-			o->coat = 1;
-		} else if (strcmp(a, "-r") == 0) {
-			if (parse_real(v, "-r", COAT_ALPHA_MIN, COAT_ALPHA_MAX, &o->alpha,
-			    &e) != ERR_OK)
-				return tool_fail(prog, &e);
-			if (o->coat != 0)
-				return coat_twice(a);
-			o->coat = 2;
-		} else if (is_gloss_option(a)) {
-			char id[16];
-
-			snprintf(id, sizeof id, "d523-%s", a + 2);
-			if (parse_real(v, a, 0.01, 2000, &o->gloss, &e) != ERR_OK)
-				return tool_fail(prog, &e);
-			if (o->coat != 0)
-				return coat_twice(a);
-			o->coat = 2;
-			o->gloss_ins = meter_instrument_find(id);
-		} else if (strcmp(a, "-i") == 0) {
-			if (parse_real(v, "-i", COAT_IOR_MIN, COAT_IOR_MAX, &o->ior, &e)
-			    != ERR_OK)
-				return tool_fail(prog, &e);
-		} else if (strcmp(a, "-t") == 0) {
-			if (coat_ss_lookup(v, &o->ss, &e) != ERR_OK) {
-				err_prefix(&e, "-t");
-				return tool_fail(prog, &e);
-			}
-		} else if (strcmp(a, "-f") == 0) {
-			if (flop_kind_list(v, o->kinds, &o->nkinds, &e) != ERR_OK) {
-				err_prefix(&e, "-f");
-				return tool_fail(prog, &e);
-			}
-			o->kinds_given = 1;
-		} else if (strcmp(a, "-a") == 0) {
-			if (strcmp(v, "all") == 0)
-				o->nangles = 0;
-			else if (parse_real_list(v, "-a", -90, 180, o->angles,
-			    FLOP_MAX_ANGLES, &o->nangles, &e) != ERR_OK)
-				return tool_fail(prog, &e);
-			else if (o->nangles < 2) {
-				fprintf(stderr, "%s: -a: at least 2 angles are needed\n",
-					prog);
-				return 1;
-			}
-		} else if (strcmp(a, "-w") == 0) {
-			double xyz[3];
-
-			if (lab_white_lookup(v, xyz, &e) != ERR_OK) {
-				err_prefix(&e, "-w");
-				return tool_fail(prog, &e);
-			}
-			o->white = v;
-			o->white_given = 1;
-		} else if (strcmp(a, "-p") == 0) {
-			const lab_primaries *p;
-
-			if (lab_primaries_lookup(v, &p, &e) != ERR_OK) {
-				err_prefix(&e, "-p");
-				return tool_fail(prog, &e);
-			}
-			o->primaries = v;
-		} else if (strcmp(a, "-n") == 0) {
-			if (strcmp(v, "peak") == 0)
-				o->norm = FLOP_NORM_PEAK;
-			else if (strcmp(v, "white") == 0)
-				o->norm = FLOP_NORM_WHITE;
-			else {
-				fprintf(stderr, "%s: -n: unknown normalisation '%s' "
-					"(known: peak, white)\n", prog, v);
-				return 1;
-			}
-		} else if (strcmp(a, "-c") == 0) {
-			if (strcmp(v, "hold") == 0)
-				o->clamp = FLOP_CLAMP_HOLD;
-			else if (strcmp(v, "none") == 0)
-				o->clamp = FLOP_CLAMP_NONE;
-			else {
-				fprintf(stderr, "%s: -c: unknown clamp '%s' (known: "
-					"hold, none)\n", prog, v);
-				return 1;
-			}
-		} else if (strcmp(a, "-s") == 0 || strcmp(a, "-x") == 0) {
-			int inc = a[1] == 's';
-			int *n = inc ? &o->ninclude : &o->nexclude;
-
-			if (*n == MAX_PATTERNS) {
-				fprintf(stderr, "%s: more than %d %s options\n", prog,
-					MAX_PATTERNS, a);
-				return 1;
-			}
-			(inc ? o->include : o->exclude)[(*n)++] = v;
-		} else {
-			fprintf(stderr, "%s: unknown option '%s'\n", prog, a);
-			usage(stderr);
-			return 1;
-		}
+	if ((rc = tool_parse(&cmd, argc, argv, files, nfiles)) != 0)
+		return rc;
+	if (defaults) {
+		print_defaults(o);
+		free(*files);
+		return TOOL_DONE;
 	}
 	if (o->human + o->summary + (o->curve_step > 0) + o->polar +
-	    (o->output != NULL) > 1) {
-		fprintf(stderr, "%s: -H, -m, -curve, -polar and -o exclude each "
-			"other\n", prog);
-		return 1;
-	}
-	if (o->mat_name != NULL && o->output == NULL) {
-		fprintf(stderr, "%s: -M names the material of -o\n", prog);
-		return 1;
+	    (o->output != NULL) > 1)
+		rc = tool_usage_error(&cmd, "-H, -summary, -curve, -polar and -o "
+			"exclude each other");
+	else if (o->mat_name != NULL && o->output == NULL)
+		rc = tool_usage_error(&cmd, "-M names the material of -o");
+	if (rc != 0) {
+		free(*files);
+		return rc;
 	}
 	o->energy = !o->summary && o->curve_step <= 0;
 	/* a table or a material shows one interpolant: the default, or the
@@ -327,7 +372,6 @@ parse_options(int argc, char **argv, struct options *o, int *first_file)
 	if ((!o->kinds_given || o->output != NULL) &&
 	    (o->curve_step > 0 || o->polar || o->output != NULL))
 		o->nkinds = 1;
-	*first_file = i;
 	return 0;
 }
 
@@ -407,19 +451,19 @@ choose_white(struct options *o, const flop_set *set)
 		    lab_white_lookup(o->white, b, &e) != ERR_OK ||
 		    a[0] != b[0] || a[2] != b[2])
 			fprintf(stderr, "%s: %s:%ld: warning: the column headers are "
-				"for white %s, -w says %s\n", prog, set->white_file,
+				"for white %s, -white says %s\n", prog, set->white_file,
 				set->white_line, set->white, o->white);
 		return 0;
 	}
 	if (lab_white_lookup(set->white, a, &e) != ERR_OK) {
 		fprintf(stderr, "%s: %s:%ld: the column headers' white %s is not "
-			"known (known: %s): give -w\n", prog, set->white_file,
+			"known (known: %s): give -white\n", prog, set->white_file,
 			set->white_line, set->white, lab_white_names());
 		return 1;
 	}
 	o->white = set->white;
 	fprintf(stderr, "%s: %s:%ld: CIELAB white %s, from the column headers "
-		"(-w overrides)\n", prog, set->white_file, set->white_line,
+		"(-white overrides)\n", prog, set->white_file, set->white_line,
 		set->white);
 	return 0;
 }
@@ -435,7 +479,7 @@ fit_one(const struct options *o, const lab_space *sp, const flop_sample *s,
 	if (flop_fit(s, kind, o->clamp, o->nangles ? o->angles : NULL, o->nangles,
 	    &r->curve, &e) != ERR_OK) {
 		if (e.file[0] == '\0')
-			err_prefix(&e, "-a");
+			err_prefix(&e, "-angles");
 		return tool_fail(prog, &e);
 	}
 	/* every positive angle fitted: leave one out; else the others */
@@ -543,15 +587,21 @@ material_name(const struct options *o, const flop_sample *s, char *out,
 			out[i] = '_';
 }
 
+/* The materials of -o, in the run's batch of outputs, which lands whole
+ * or not at all. */
 static int
 write_materials(const struct options *o, const struct result *r, int nr)
 {
-	afile af;
+	/* static: the signal handler reads it until exit */
+	static afile_batch outs;
+	afile *af;
 	err_rec e;
 	int i, rc = ERR_OK;
 
 	err_clear(&e);
-	if (afile_open(&af, o->output, &e) != ERR_OK)
+	afile_batch_init(&outs);
+	tool_guard_outputs(&outs);
+	if ((af = afile_batch_open(&outs, o->output, &e)) == NULL)
 		return tool_fail(prog, &e);
 	for (i = 0; i < nr && rc == ERR_OK; i++) {
 		const struct result *x = &r[i];
@@ -563,43 +613,43 @@ write_materials(const struct options *o, const struct result *r, int nr)
 				x->s->name, x->s->file, x->s->line);
 			print_energy(stderr, "", x);
 		}
-		fprintf(af.fp, "%s# %s: sample '%s' (%s:%ld), %s through ",
+		fprintf(af->fp, "%s# %s: sample '%s' (%s:%ld), %s through ",
 			i ? "\n" : "", prog, x->s->name, x->s->file, x->s->line,
 			x->curve.kind == FLOP_PCHIP ? "monotone cubic in ln g" :
 			x->curve.kind == FLOP_LNGAMMA ? "quadratic in ln g" :
 			"quadratic in g");
 		for (int j = 0; j < x->curve.nfit; j++)
-			fprintf(af.fp, "%s%g", j ? "," : "", x->curve.fit[j]);
-		fprintf(af.fp, "\n# base coat: %s primaries, %s white, %s "
+			fprintf(af->fp, "%s%g", j ? "," : "", x->curve.fit[j]);
+		fprintf(af->fp, "\n# base coat: %s primaries, %s white, %s "
 			"normalisation (C_max %.6g)\n", o->primaries, o->white,
 			o->norm == FLOP_NORM_PEAK ? "peak" : "white", x->base.cmax);
 		if (o->coat == 1)
-			fprintf(af.fp, "# clear coat: index %g, smooth (Fresnel mirror), "
+			fprintf(af->fp, "# clear coat: index %g, smooth (Fresnel mirror), "
 				"20 deg gloss %.2f; base %s\n", o->ior, x->coat_gloss,
 				o->ss == COAT_SS_SUM ? "added as read (sum)" :
 				o->ss == COAT_SS_BARE ? "bare, put under the coat" :
 				"seen through the coat");
 		else if (o->coat == 2)
-			fprintf(af.fp, "# clear coat: index %g, ward-gmd first surface, "
+			fprintf(af->fp, "# clear coat: index %g, ward-gmd first surface, "
 				"alpha %.6g, 20 deg gloss %.2f; base %s\n", o->ior, o->alpha,
 				x->coat_gloss, o->ss == COAT_SS_SUM ? "added as read (sum)" :
 				o->ss == COAT_SS_BARE ? "bare, put under the coat" :
 				"seen through the coat");
-		fprintf(af.fp, "# albedo at most %.4f (at %g deg incidence)",
+		fprintf(af->fp, "# albedo at most %.4f (at %g deg incidence)",
 			x->energy.max, x->energy.theta);
 		if (x->energy.scale < 1)
-			fprintf(af.fp, "; base scaled by %.4f: %.4f at %g deg before",
+			fprintf(af->fp, "; base scaled by %.4f: %.4f at %g deg before",
 				x->energy.scale, x->energy.max_before, x->energy.theta_before);
-		fprintf(af.fp, "\n# diffuse part (front diffuse reals) %.6g %.6g %.6g\n",
+		fprintf(af->fp, "\n# diffuse part (front diffuse reals) %.6g %.6g %.6g\n",
 			x->base.diffuse[0], x->base.diffuse[1], x->base.diffuse[2]);
-		fprintf(af.fp, "# needs %s on RAYPATH\n", COAT_CAL_FILE);
-		rc = coat_write_rad(af.fp, name, &x->base, o->coat ? &x->co : NULL,
+		fprintf(af->fp, "# needs %s on RAYPATH\n", COAT_CAL_FILE);
+		rc = coat_write_rad(af->fp, name, &x->base, o->coat ? &x->co : NULL,
 			&e);
 	}
 	if (rc == ERR_OK)
-		rc = afile_commit(&af, &e);
+		rc = afile_batch_commit(&outs, &e);
 	if (rc != ERR_OK) {
-		afile_abort(&af);
+		afile_batch_abort(&outs);
 		return tool_fail(prog, &e);
 	}
 	return 0;
@@ -850,17 +900,19 @@ main(int argc, char **argv)
 	flop_set set, chosen;
 	lab_space sp;
 	err_rec e;
-	int first = 1, rc, i, nr = 0, kind;
+	char **files;
+	int nfiles, rc, i, nr = 0, kind;
 	double coat_gloss = 0;
 
-	if ((rc = parse_options(argc, argv, &o, &first)) != 0)
-		return rc < 0 ? tool_close_stdout(prog) : rc;
+	if ((rc = parse_options(argc, argv, &o, &files, &nfiles)) != 0)
+		return rc == TOOL_DONE ? tool_close_stdout(prog) : rc;
 	err_clear(&e);
 	flop_set_init(&set);
-	if (first == argc)
+	if (nfiles == 0)
 		rc = read_input("-", &o, &set);
-	for (i = first; i < argc && rc == 0; i++)
-		rc = read_input(argv[i], &o, &set);
+	for (i = 0; i < nfiles && rc == 0; i++)
+		rc = read_input(files[i], &o, &set);
+	free(files);
 	if (rc == 0)
 		rc = choose_white(&o, &set);
 	if (rc == 0 && lab_space_init(&sp, o.white, o.primaries, &e) != ERR_OK)
@@ -879,7 +931,7 @@ main(int argc, char **argv)
 			chosen.n++;
 		}
 	if (chosen.n == 0) {
-		fprintf(stderr, "%s: no sample matches the -s/-x patterns and "
+		fprintf(stderr, "%s: no sample matches the -select/-exclude patterns and "
 			"-illum angles\n", prog);
 		flop_set_free(&set);
 		return 1;
@@ -892,7 +944,7 @@ main(int argc, char **argv)
 	}
 	if (o.output != NULL && o.mat_name != NULL && chosen.n > 1) {
 		fprintf(stderr, "%s: -M: %d samples, one material name (choose "
-			"one with -s or -illum)\n", prog, chosen.n);
+			"one with -select or -illum)\n", prog, chosen.n);
 		rc = 1;
 	}
 	if (rc == 0 && o.coat)

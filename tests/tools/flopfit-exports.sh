@@ -60,7 +60,7 @@ grep -q "^# flopfit: sample 'Panel \"A\" #1, lot 7' (.*names.csv:2)" "$tmp/names
 # ---- the same paints in every form: the same fits (D65/10 white) ------------
 fits() {  # file, options: TSV without the file column, " @45" dropped
 	f=$1; shift
-	flopfit -w d65/10 "$@" "$f" 2>/dev/null | cut -f 1,3- | sed 's/ @45	/	/'
+	flopfit -white d65/10 "$@" "$f" 2>/dev/null | cut -f 1,3- | sed 's/ @45	/	/'
 }
 fits "$ex/ma-t12-long.csv" -illum 45 >"$tmp/f.long"
 fits "$ex/ma-t12-preamble.csv" -illum 45 >"$tmp/f.pre"
@@ -71,16 +71,16 @@ cmp -s "$tmp/f.long" "$tmp/f.pre" || fail "preamble form differs"
 cmp -s "$tmp/f.long" "$tmp/f.wide" || fail "wide BYK form differs from the long one"
 cmp -s "$tmp/f.long" "$tmp/f.semi" || fail "';' decimal-comma form differs"
 # -illum takes lists and repeats; 15 alone gives the 15 degree halves
-[ "$(flopfit -illum 15 -f pchip "$ex/ma-t12-long.csv" 2>/dev/null |
+[ "$(flopfit -illum 15 -interp pchip "$ex/ma-t12-long.csv" 2>/dev/null |
 	awk -F '\t' 'NR > 1 { print $3 }' | sort -u)" = 15 ] || fail "-illum 15"
-[ "$(flopfit -illum 15,45 -f pchip "$ex/ma-t12-long.csv" 2>/dev/null | wc -l)" -eq 7 ] ||
+[ "$(flopfit -illum 15,45 -interp pchip "$ex/ma-t12-long.csv" 2>/dev/null | wc -l)" -eq 7 ] ||
 	fail "-illum 15,45"
-[ "$(flopfit -illum 15 -illum 45 -f pchip "$ex/ma-t12-long.csv" 2>/dev/null |
+[ "$(flopfit -illum 15 -illum 45 -interp pchip "$ex/ma-t12-long.csv" 2>/dev/null |
 	wc -l)" -eq 7 ] || fail "-illum repeated"
 # -s matches the panel name as well as 'panel @illum'
-[ "$(flopfit -s gold-metallic-paint -f pchip "$ex/ma-t12-long.csv" 2>/dev/null |
+[ "$(flopfit -select gold-metallic-paint -interp pchip "$ex/ma-t12-long.csv" 2>/dev/null |
 	wc -l)" -eq 3 ] || fail "-s panel name"
-[ "$(flopfit -s 'gold-metallic-paint @15' -f pchip "$ex/ma-t12-long.csv" \
+[ "$(flopfit -select 'gold-metallic-paint @15' -interp pchip "$ex/ma-t12-long.csv" \
 	2>/dev/null | wc -l)" -eq 2 ] || fail "-s 'panel @15'"
 
 # ---- L*C*h: with a header, and without one only when named -------------------
@@ -99,26 +99,26 @@ flopfit -columns sample,geometry,L,a,b "$ex/lch.csv" >/dev/null 2>"$tmp/err"
 	fail "-columns on a table with a header: $(cat "$tmp/err")"
 
 # ---- whites --------------------------------------------------------------------
-flopfit -w d50/2 "$ex/ma-t12-long.csv" >/dev/null 2>"$tmp/err" || fail "-w d50/2"
-grep -q "ma-t12-long.csv:1: warning: the column headers are for white d65/10, -w says d50/2" \
+flopfit -white d50/2 "$ex/ma-t12-long.csv" >/dev/null 2>"$tmp/err" || fail "-w d50/2"
+grep -q "ma-t12-long.csv:1: warning: the column headers are for white d65/10, -white says d50/2" \
 	"$tmp/err" || fail "-w contradiction warning: $(cat "$tmp/err")"
-flopfit -w d65/10 "$ex/ma-t12-long.csv" >/dev/null 2>"$tmp/err"
+flopfit -white d65/10 "$ex/ma-t12-long.csv" >/dev/null 2>"$tmp/err"
 grep -q "warning" "$tmp/err" && fail "-w agreeing with the file warned"
 printf 'Name,Geometry,L* (A/10),a* (A/10),b* (A/10)\np,45as15,1,2,3\np,45as45,1,2,3\np,45as110,1,2,3\n' \
 	>"$tmp/a10.csv"
 flopfit "$tmp/a10.csv" >"$tmp/out" 2>"$tmp/err"
 [ $? -eq 1 ] && grep -q "a10.csv:1: the column headers' white a/10 is not known" \
 	"$tmp/err" || fail "unknown white: $(cat "$tmp/err")"
-flopfit -w d65/10 "$tmp/a10.csv" >/dev/null 2>&1 || fail "unknown white with -w"
+flopfit -white d65/10 "$tmp/a10.csv" >/dev/null 2>&1 || fail "unknown white with -w"
 
 # ---- materials of a panel at two illuminations -------------------------------
 rm -f "$tmp/one.rad"
-flopfit -s gold-metallic-paint -M gold -o "$tmp/one.rad" "$ex/ma-t12-long.csv" \
+flopfit -select gold-metallic-paint -M gold -o "$tmp/one.rad" "$ex/ma-t12-long.csv" \
 	>/dev/null 2>"$tmp/err"
-[ $? -eq 1 ] && grep -q -- "-M: 2 samples, one material name (choose one with -s or -illum)" \
+[ $? -eq 1 ] && grep -q -- "-M: 2 samples, one material name (choose one with -select or -illum)" \
 	"$tmp/err" || fail "-M with two illuminations: $(cat "$tmp/err")"
 [ -e "$tmp/one.rad" ] && fail "-M with two illuminations wrote a file"
-ok gold -s gold-metallic-paint -illum 45 -M gold "$ex/ma-t12-long.csv"
+ok gold -select gold-metallic-paint -illum 45 -M gold "$ex/ma-t12-long.csv"
 grep -q '^void BRTDfunc gold$' "$tmp/gold.rad" || fail "-illum 45 -M gold"
 
 # ---- refusals: located, exit 1, no output ------------------------------------

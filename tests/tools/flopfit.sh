@@ -15,7 +15,7 @@ col() {  # file sample fit name
 # ---- the paint data: hold-out means of standards.md section 5 -------------
 # (fitted at 15/45/110, over the 16 effect paints; the plain polynomials,
 # -c none)
-flopfit -m -c none -a 15,45,110 -f quad,lngamma -x white-paint "$paints" \
+flopfit -summary -c none -angles 15,45,110 -interp quad,lngamma -exclude white-paint "$paints" \
 	>"$tmp/m.tsv" || fail "flopfit -m"
 mean() {  # fit angle
 	awk -F '\t' -v f="$1" -v a="$2" '$1 == f && $2 == a { print $7 }' "$tmp/m.tsv"
@@ -30,7 +30,7 @@ n=$(awk -F '\t' '$1 == "quad" && $2 == 25 { print $3 }' "$tmp/m.tsv")
 	fail "-m pools 16 paints x 2 angles"
 # the defaults: pchip and the paper's quadratic at every positive angle,
 # scored by leaving one out; the figures of tests/data/paints/README.md
-flopfit -m "$paints" >"$tmp/md.tsv" || fail "flopfit -m (defaults)"
+flopfit -summary "$paints" >"$tmp/md.tsv" || fail "flopfit -summary (defaults)"
 [ "$(head -n 1 "$tmp/md.tsv")" = "$(printf 'fit\tangle\tn\tdE00_mean\tdE00_p95\tdE00_max\tdE76_mean\tdE76_p95\tdE76_max')" ] ||
 	fail "-m header"
 near "$(awk -F '\t' '$1 == "pchip" && $2 == "all" { print $4 }' "$tmp/md.tsv")" \
@@ -64,7 +64,7 @@ near "$(col "$tmp/all.tsv" silver-metallic-paint quad flop_index)" 18.3150 1e-4 
 [ "$(col "$tmp/all.tsv" pearl-paint pchip holdout_by)" = loo ] || fail "holdout_by"
 grep -q 'dE00@-15' "$tmp/all.tsv" && fail "-15 scored as a hold-out"
 # the paper's fit at 15/45/110 scores the rest, 25 and 75
-flopfit -a 15,45,110 -f quad,lngamma "$paints" >"$tmp/q3.tsv" || fail "-a 15,45,110"
+flopfit -angles 15,45,110 -interp quad,lngamma "$paints" >"$tmp/q3.tsv" || fail "-a 15,45,110"
 [ "$(col "$tmp/q3.tsv" pearl-paint lngamma holdouts)" = 2 ] || fail "-a hold-out count"
 [ "$(col "$tmp/q3.tsv" pearl-paint lngamma holdout_by)" = rest ] || fail "-a holdout_by"
 # the fit passes through its angles: c0 + c1 g + c2 g^2 at 45 = L*45 = 40.91
@@ -81,7 +81,7 @@ for g in 15 25 45 75 110; do
 	awk -v g=$g 'BEGIN { printf "syn,45,%g,%.10g,%.10g,%.10g\n", g,
 		100 - 2 * g + 0.0125 * g * g, 0.1 * g, -0.05 * g }'
 done >>"$tmp/syn.csv"
-flopfit -f quad -a all "$tmp/syn.csv" >"$tmp/syn.tsv" || fail "synthetic fit"
+flopfit -interp quad -angles all "$tmp/syn.csv" >"$tmp/syn.tsv" || fail "synthetic fit"
 near "$(col "$tmp/syn.tsv" syn quad L_c0)" 100 1e-8 "synthetic c0"
 near "$(col "$tmp/syn.tsv" syn quad L_c1)" -2 1e-9 "synthetic c1"
 near "$(col "$tmp/syn.tsv" syn quad L_c2)" 0.0125 1e-11 "synthetic c2"
@@ -95,7 +95,7 @@ near "$(col "$tmp/syn.tsv" syn quad dE76_mean)" 0 1e-6 "quadratic data, quadrati
 # a perfect diffuser: in gamut, peak 1
 printf 'sample aspecular L a b\nw 15 100 0 0\nw 45 100 0 0\nw 110 100 0 0\n' \
 	>"$tmp/white.txt"
-flopfit -f lngamma "$tmp/white.txt" >"$tmp/white.tsv" || fail "white diffuser"
+flopfit -interp lngamma "$tmp/white.txt" >"$tmp/white.tsv" || fail "white diffuser"
 near "$(col "$tmp/white.tsv" w lngamma cmax)" 1 1e-6 "white C_max"
 near "$(col "$tmp/white.tsv" w lngamma flop_index)" 0 0 "white flop index"
 # three positive angles: two left, too few for a quadratic to hold one out
@@ -104,7 +104,7 @@ near "$(col "$tmp/white.tsv" w lngamma flop_index)" 0 0 "white flop index"
 # out of the sRGB gamut: clamped everywhere
 printf 'sample aspecular L a b\ng 15 60 -100 60\ng 45 60 -100 60\ng 110 60 -100 60\n' \
 	>"$tmp/green.txt"
-flopfit -f quad "$tmp/green.txt" >"$tmp/green.tsv" || fail "green"
+flopfit -interp quad "$tmp/green.txt" >"$tmp/green.tsv" || fail "green"
 near "$(col "$tmp/green.tsv" g quad clamped)" 1 0 "green clamped fraction"
 awk -v m="$(col "$tmp/green.tsv" g quad rgb_min)" 'BEGIN { exit !(m < 0) }' ||
 	fail "green rgb_min < 0"
@@ -115,7 +115,7 @@ printf 'sample,illum,aspecular,L,a,b\nw,45,15,100,0,0\nw,45,25,100,0,0\nw,45,45,
 for coat in "" "-C mirror" "-r 0.05" "-g20 60" "-g60 60" "-g85 60"; do
 	for t in sum through bare; do
 		# shellcheck disable=SC2086
-		flopfit -f pchip $coat -t $t "$paints" "$tmp/w100.csv" >"$tmp/en.tsv" ||
+		flopfit -interp pchip $coat -base $t "$paints" "$tmp/w100.csv" >"$tmp/en.tsv" ||
 			fail "energy $coat -t $t"
 		awk -F '\t' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "albedo_max") c = i; next }
 			{ n++; if (!($c > 0 && $c <= 1)) bad++ } END { exit !(n == 18 && !bad) }' \
@@ -147,9 +147,9 @@ cmp -s "$tmp/o1" "$tmp/o3" || fail "wide layout differs from the long one"
 [ "$(flopfit <"$tmp/label.txt" | awk -F '\t' 'NR == 2 { print $2 }')" = "<stdin>" ] ||
 	fail "stdin name"
 # sample filter
-[ "$(flopfit -s 'gold*' -f quad "$paints" | wc -l)" -eq 4 ] || fail "-s gold*"
+[ "$(flopfit -select 'gold*' -interp quad "$paints" | wc -l)" -eq 4 ] || fail "-s gold*"
 # human-readable output names the sample and the hold-out errors
-flopfit -H -s pearl-paint "$paints" >"$tmp/h.txt" || fail "-H"
+flopfit -H -select pearl-paint "$paints" >"$tmp/h.txt" || fail "-H"
 grep -q '^pearl-paint (' "$tmp/h.txt" || fail "-H sample line"
 grep -q 'hold-out dE00 (leave one out): 25: ' "$tmp/h.txt" || fail "-H hold-out line"
 # out-of-plane columns: refused, or skipped with -z and a warning
@@ -161,21 +161,44 @@ grep -q "az.csv:3: warning: skipped 1 out-of-plane geometry ('45as25az90' first)
 # 15 degree illumination is fitted the same way
 printf 'sample geometry L a b\nr 15as-45 40 30 20\nr 15as15 41 31 21\nr 15as45 42 32 22\nr 15as80 43 33 23\n' \
 	>"$tmp/i15.txt"
-[ "$(flopfit -f quad -a 15,45,80 "$tmp/i15.txt" | awk -F '\t' 'NR == 2 { print $3 }')" \
+[ "$(flopfit -interp quad -angles 15,45,80 "$tmp/i15.txt" | awk -F '\t' 'NR == 2 { print $3 }')" \
 	= 15 ] || fail "15 degree illumination"
 # usage and defaults
 flopfit -h | grep -q '^usage: flopfit' || fail "-h"
-flopfit -defaults | grep -q -- '-f pchip,quad -a all' || fail "-defaults"
+help_lists flopfit -interp -angles -c -white -primaries -norm -select -exclude \
+	-illum -z -columns -C -r -g20 -g60 -g85 -ior -base -H -summary -curve \
+	-polar -o -M -defaults
+# the old names still work, each with a note, and read the same; options
+# may follow the files
+flopfit -interp quad -angles 15,45,110 -norm peak -white d50/2 -primaries radiance \
+	-select 'gold*' -exclude gold-metallic-paint2 -C mirror -ior 1.6 \
+	-base sum -summary "$paints" >"$tmp/new.tsv" 2>"$tmp/new.err" || fail "new names"
+flopfit "$paints" -f quad -a 15,45,110 -n peak -w d50/2 -p radiance -s 'gold*' \
+	-x gold-metallic-paint2 -C mirror -i 1.6 -t sum -m >"$tmp/old.tsv" \
+	2>"$tmp/old.err" || fail "old names"
+cmp -s "$tmp/new.tsv" "$tmp/old.tsv" || fail "old names read differently"
+[ "$(grep -c 'is an old name' "$tmp/old.err")" -eq 10 ] &&
+	grep -q '^flopfit: -t is an old name: use -base$' "$tmp/old.err" ||
+	fail "old name notes: $(cat "$tmp/old.err")"
+grep -q 'old name' "$tmp/new.err" && fail "a note for a new name"
+# messages name the option (refused writes ./out and ./err)
+cd "$tmp" || exit 2
+refused flopfit "-norm: unknown value 'x'" -norm x "$paints"
+refused flopfit "-base: " -base x "$paints"
+refused flopfit "-interp: unknown interpolant 'x'" -f x "$paints"
+refused flopfit "-H, -summary, -curve, -polar and -o exclude each other" \
+	-H -summary "$paints"
+flopfit -defaults | grep -q -- "-interp pchip,quad -angles all" || fail "-defaults"
 # the paper's normalisation by default: C_max is the perfect diffuser's 1
-flopfit -defaults | grep -q -- '-n white' || fail "-defaults: -n white"
+flopfit -defaults | grep -q -- "-norm white" || fail "-defaults: -norm white"
 near "$(col "$tmp/all.tsv" silver-metallic-paint pchip cmax)" 1 0 "default C_max"
 # -n peak: the brightest channel of silver (L* 108.56 at 15) is above 1
-flopfit -n peak -s silver-metallic-paint "$paints" >"$tmp/peak.tsv"
+flopfit -norm peak -select silver-metallic-paint "$paints" >"$tmp/peak.tsv"
 awk -v m="$(col "$tmp/peak.tsv" silver-metallic-paint pchip cmax)" \
 	'BEGIN { exit !(m > 1.1) }' || fail "-n peak C_max"
 
 # ---- tables for plotting: -curve and -polar -------------------------------------
-flopfit -curve 5 -s pearl-paint "$paints" >"$tmp/curve.tsv" || fail "-curve"
+flopfit -curve 5 -select pearl-paint "$paints" >"$tmp/curve.tsv" || fail "-curve"
 [ "$(head -n 1 "$tmp/curve.tsv")" = "$(printf 'sample\tfit\tgamma\tL\ta\tb')" ] ||
 	fail "-curve header"
 # six readings, and per fit 15, 20, .., 110 (20 rows)
@@ -186,7 +209,7 @@ flopfit -curve 5 -s pearl-paint "$paints" >"$tmp/curve.tsv" || fail "-curve"
 [ "$(awk -F '\t' 'NR > 1 && $2 != "reading" && $2 != "pchip"' "$tmp/curve.tsv" |
 	wc -l)" -eq 0 ] || fail "-curve shows the default only"
 # every curve passes through the fitted readings (pearl L* at 45 = 54.88)
-flopfit -curve 5 -f all -a 15,45,110 -s pearl-paint "$paints" >"$tmp/c3.tsv" ||
+flopfit -curve 5 -interp all -angles 15,45,110 -select pearl-paint "$paints" >"$tmp/c3.tsv" ||
 	fail "-curve -f all"
 for f in pchip quad lngamma; do
 	near "$(awk -F '\t' -v f=$f '$2 == f && $3 == 45 { print $4 }' "$tmp/c3.tsv")" \
@@ -202,26 +225,26 @@ flopfit -curve 5 "$paints" | awk -F '\t' '
 		for (i = 1; i <= 3; i++) { d = a[i] - b[i]; if (d < 0) d = -d
 			if (!(k in c) || d > 0.01) bad++ } }
 		exit !(n == 85 && bad == 0) }' || fail "default curves through every reading"
-near "$(flopfit -curve 5 -s green-metallic-paint "$paints" |
+near "$(flopfit -curve 5 -select green-metallic-paint "$paints" |
 	awk -F '\t' '$2 == "pchip" && $3 == 110 { print $4 }')" 17.04 0.01 "green L*110"
-near "$(flopfit -curve 5 -f quad -a 15,45,110 -s green-metallic-paint "$paints" |
+near "$(flopfit -curve 5 -interp quad -angles 15,45,110 -select green-metallic-paint "$paints" |
 	awk -F '\t' '$2 == "quad" && $3 == 110 { print $4 }')" 7.07 0.01 "the paper's hold at 110"
 # a mirror coat of the standard's index: at the specular view the mirror
 # column is the standard's Fresnel reflectance at 45 degrees (0.059708)
-flopfit -f lngamma -s pearl-paint -C mirror -i 1.567 -polar 45 "$paints" \
+flopfit -interp lngamma -select pearl-paint -C mirror -ior 1.567 -polar 45 "$paints" \
 	>"$tmp/polar.tsv" || fail "-polar"
 [ "$(wc -l <"$tmp/polar.tsv")" -eq 180 ] || fail "-polar rows: 179 views + header"
 near "$(awk -F '\t' '$3 == 45 { print $8 }' "$tmp/polar.tsv")" 0.059708 1e-6 \
 	"-polar mirror at 45"
 # at the instrument's geometry (light at 45, view at 45 - 45 = 0: aspecular
 # 45) the coated base is the bare base coat (-t through reproduces readings)
-flopfit -f lngamma -s pearl-paint -polar 45 "$paints" >"$tmp/bare.tsv" ||
+flopfit -interp lngamma -select pearl-paint -polar 45 "$paints" >"$tmp/bare.tsv" ||
 	fail "-polar without coat"
 near "$(awk -F '\t' '$3 == 0 { print $4 }' "$tmp/polar.tsv")" \
 	"$(awk -F '\t' '$3 == 0 { print $4 }' "$tmp/bare.tsv")" 1e-6 \
 	"coated base at the instrument geometry"
 # a glossy coat of 20 degree gloss 60 puts a lobe at the specular view
-flopfit -f lngamma -s pearl-paint -g20 60 -polar 45 "$paints" >"$tmp/gl.tsv" ||
+flopfit -interp lngamma -select pearl-paint -g20 60 -polar 45 "$paints" >"$tmp/gl.tsv" ||
 	fail "-g20 60 -polar"
 awk -F '\t' '$3 == 45 { s = $7 } $3 == 35 { o = $7 }
 	END { exit !(s > 100 * o && s > 1) }' "$tmp/gl.tsv" || fail "glossy lobe peak"
@@ -234,7 +257,7 @@ absent() {
 }
 
 # ---- Radiance materials: -o -------------------------------------------------------
-(cd "$tmp" && flopfit -s silver-metallic-paint -g20 60 -M silver60 -o silver.rad \
+(cd "$tmp" && flopfit -select silver-metallic-paint -g20 60 -M silver60 -o silver.rad \
 	"$paints") || fail "-o"
 grep -q '^void BRTDfunc silver60$' "$tmp/silver.rad" || fail "-o material name"
 grep -q '^10 coat_mirror coat_mirror coat_mirror 0 0 0 coat_r coat_g coat_b flop.cal$' \
@@ -248,7 +271,7 @@ n=$(awk '/^67 / { on = 1 } on { for (i = 1; i <= NF; i++) c++ } END { print c - 
 [ "$n" -eq 67 ] || fail "-o real count $n"
 absent "-o left a temporary file" "$tmp"/silver.rad.*
 # without a coat: the base-coat functions and 37 reals
-flopfit -s silver-metallic-paint -o - "$paints" >"$tmp/base.rad" || fail "-o -"
+flopfit -select silver-metallic-paint -o - "$paints" >"$tmp/base.rad" || fail "-o -"
 grep -q '^10 0 0 0 0 0 0 flop_r flop_g flop_b flop.cal$' "$tmp/base.rad" ||
 	fail "-o base coat"
 grep -q '^67 ' "$tmp/base.rad" || fail "-o base reals"
@@ -315,20 +338,20 @@ bad az.txt "3: out-of-plane geometry '45as25az90' is not supported" \
 bad fields.csv "3: expected 6 fields, found 7" "${H}p,45,15,90,1,2\np,45,45,50,3,4,5\n"
 printf "${H}p,45,15,90,1,2\np,45,45,50,3,4\np,45,75,20,5,6\n" >"$tmp/noangle.csv"
 flopfit "$tmp/noangle.csv" >/dev/null || fail "no 110 reading: the default fits"
-(cd "$tmp" && flopfit -a 15,45,110 noangle.csv >"$tmp/out" 2>"$tmp/err")
+(cd "$tmp" && flopfit -angles 15,45,110 noangle.csv >"$tmp/out" 2>"$tmp/err")
 [ $? -eq 1 ] && [ ! -s "$tmp/out" ] && grep -qF "flopfit: noangle.csv:2: sample 'p' has no reading at aspecular angle 110" \
 	"$tmp/err" || fail "-a 15,45,110 without a 110 reading: '$(cat "$tmp/err")'"
 bad horizon.csv "2: aspecular angle 140 puts the detector below the horizon" \
 	"${H}p,45,140,90,1,2\n"
 bad headerless.csv "1: readings without a header line" 'p,45,15,90,1,2\n'
 # usage errors and system errors
-flopfit -f cubic "$paints" >/dev/null 2>"$tmp/err"
+flopfit -interp cubic "$paints" >/dev/null 2>"$tmp/err"
 [ $? -eq 1 ] && grep -q "unknown interpolant 'cubic'" "$tmp/err" || fail "-f cubic"
-flopfit -a 15,45 "$paints" >/dev/null 2>&1
+flopfit -angles 15,45 "$paints" >/dev/null 2>&1
 [ $? -eq 1 ] || fail "-a with two angles"
-flopfit -a 15,x,110 "$paints" >/dev/null 2>&1
+flopfit -angles 15,x,110 "$paints" >/dev/null 2>&1
 [ $? -eq 1 ] || fail "-a malformed"
-flopfit -s nothing "$paints" >/dev/null 2>&1
+flopfit -select nothing "$paints" >/dev/null 2>&1
 [ $? -eq 1 ] || fail "-s matching nothing"
 flopfit -q "$paints" >/dev/null 2>&1
 [ $? -eq 1 ] || fail "unknown option"

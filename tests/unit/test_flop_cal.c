@@ -403,7 +403,7 @@ written_albedo(struct rad_eval *r, const trad_prim *m, double theta,
 
 /*
  * Every shipped paint and an L* = 100 white, under the defaults of
- * flopfit (pchip at every positive angle, -n white, sRGB, D65/2), bare and
+ * flopfit (pchip at every positive angle, -norm white, sRGB, D65/2), bare and
  * under every coat (mirror; glossy -r 0.05, -g20 60, -g60 60, -g85 60)
  * with every base form (sum, through, bare), made energy-conserving by
  * coat_conserve and written by coat_write_rad: the albedo of the text,
