@@ -52,6 +52,7 @@ SOVERSION   = 0
 PUBLIC_H    := src/base/err.h src/base/num.h src/cubature/cub.h \
 	       src/models/brdf.h src/meter/meter.h src/fit/fit.h \
 	       src/colour/lab.h src/colour/flop.h src/colour/coat.h \
+	       src/colour/flop_plan.h \
 	       src/cal/cal.h src/image/img.h src/radout/radw.h
 
 LIB_OBJ         := $(LIB_SRC:%.c=$(BUILD)/obj/%.o)

@@ -67,7 +67,7 @@
  * bare signed angle (-15, 15°) where an angle is expected.  An azimuth
  * suffix az<angle> marks an out-of-plane geometry (MA98 style 45as25az90):
  * refused, or skipped with FLOP_READ_SKIP_OUT_OF_PLANE (the set counts
- * what it skipped); az0 is in-plane.
+ * what it skipped, and a note of each read says it); az0 is in-plane.
  *
  * Samples.  Readings are grouped by panel name and illumination within one
  * file, in any order: both illuminations of one instrument (15° and 45°
@@ -182,6 +182,11 @@ int flop_read(FILE *fp, const char *file, int flags, flop_set *set,
  * "name,illum,aspec,L,C,h").  NULL: the table has a header. */
 int flop_read_columns(FILE *fp, const char *file, int flags,
 	const char *columns, flop_set *set, err_rec *e);
+
+/* flop_read_columns of the file at path, or of standard input for "-"
+ * (named "<stdin>" in messages); ERR_SYSTEM when it cannot be opened. */
+int flop_read_path(const char *path, int flags, const char *columns,
+	flop_set *set, err_rec *e);
 
 /* a* and b* of chroma C* and hue angle h (degrees). */
 void flop_lch_to_lab(double c, double h, double *a, double *b);

@@ -62,6 +62,9 @@ struct reader {
 	long empty_line;
 	int preamble;           /* lines before the header */
 	char preamble_text[48];
+	int off_plane;          /* out-of-plane geometries skipped */
+	long off_plane_line;
+	char off_plane_label[32];
 };
 
 /* ---- notes ------------------------------------------------------------------------ */
@@ -235,6 +238,11 @@ out_of_plane(struct reader *rd, const char *label, int *skip)
 		snprintf(set->skipped_file, sizeof set->skipped_file, "%s",
 			rd->file);
 		set->skipped_line = rd->line;
+	}
+	if (rd->off_plane++ == 0) {
+		snprintf(rd->off_plane_label, sizeof rd->off_plane_label, "%s",
+			label);
+		rd->off_plane_line = rd->line;
 	}
 	*skip = 1;
 	return ERR_OK;
@@ -799,7 +807,11 @@ finish(struct reader *rd)
 	    "reading%s with every channel empty", rd->empty, rd->empty == 1 ? ""
 	    : "s")) != ERR_OK)
 		return rc;
-	return note_negative(rd);
+	if ((rc = note_negative(rd)) != ERR_OK || rd->off_plane == 0)
+		return rc;
+	return note(rd, rd->off_plane_line, "warning: skipped %d out-of-plane "
+		"geometr%s ('%s' first)", rd->off_plane, rd->off_plane == 1 ? "y" :
+		"ies", rd->off_plane_label);
 }
 
 /* ---- lines ------------------------------------------------------------------------ */
@@ -1043,6 +1055,22 @@ int
 flop_read(FILE *fp, const char *file, int flags, flop_set *set, err_rec *e)
 {
 	return flop_read_columns(fp, file, flags, NULL, set, e);
+}
+
+int
+flop_read_path(const char *path, int flags, const char *columns,
+	flop_set *set, err_rec *e)
+{
+	int is_stdin = strcmp(path, "-") == 0, rc;
+	FILE *fp = is_stdin ? stdin : fopen(path, "r");
+
+	if (fp == NULL)
+		return err_set_errno(e, "cannot open", path);
+	rc = flop_read_columns(fp, is_stdin ? "<stdin>" : path, flags, columns,
+		set, e);
+	if (!is_stdin)
+		fclose(fp);
+	return rc;
 }
 
 int
