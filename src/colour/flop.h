@@ -184,7 +184,8 @@ int flop_read_columns(FILE *fp, const char *file, int flags,
 	const char *columns, flop_set *set, err_rec *e);
 
 /* flop_read_columns of the file at path, or of standard input for "-"
- * (named "<stdin>" in messages); ERR_SYSTEM when it cannot be opened. */
+ * (named "standard input" in messages, as every reader names it);
+ * ERR_SYSTEM when it cannot be opened. */
 int flop_read_path(const char *path, int flags, const char *columns,
 	flop_set *set, err_rec *e);
 

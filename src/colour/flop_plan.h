@@ -188,7 +188,8 @@ int flop_report_write(FILE *fp, const flop_plan *p, const flop_result *r,
 void flop_report_energy(FILE *fp, const char *lead, const flop_result *r);
 
 /* The name of r's material: the plan's, else the sample's made one
- * Radiance word. */
+ * Radiance word (radw_word_make: blanks, quotes, '!' and a leading '#'
+ * become '_'). */
 void flop_report_material_name(const flop_plan *p, const flop_result *r,
 	char *out, size_t size);
 

@@ -62,6 +62,7 @@ struct reader {
 	long empty_line;
 	int preamble;           /* lines before the header */
 	char preamble_text[48];
+	unsigned char pad[FLOP_TEXT_MAX_FIELDS];   /* the row's padded fields */
 	int off_plane;          /* out-of-plane geometries skipped */
 	long off_plane_line;
 	char off_plane_label[32];
@@ -119,6 +120,28 @@ number(struct reader *rd, const char *text, const char *what, double lo,
 		return err_set_at(rd->e, ERR_INPUT, rd->file, rd->line, "%s",
 			tmp.msg);
 	return ERR_OK;
+}
+
+/* Field col of the row holds a number alone, without blanks around it
+ * (strict numbers, as everywhere). */
+static int
+alone(struct reader *rd, char **f, int col, const char *what)
+{
+	if (rd->pad[col])
+		return err_set_at(rd->e, ERR_INPUT, rd->file, rd->line, "%s: '%s' "
+			"has blanks around it: a number stands alone between the "
+			"delimiters", what, f[col]);
+	return ERR_OK;
+}
+
+/* number() of field col of the row. */
+static int
+cell(struct reader *rd, char **f, int col, const char *what, double lo,
+	double hi, double *out)
+{
+	int rc = alone(rd, f, col, what);
+
+	return rc != ERR_OK ? rc : number(rd, f[col], what, lo, hi, out);
 }
 
 static int
@@ -604,7 +627,7 @@ read_channels(struct reader *rd, char **f, const int col[CH_N], int lch,
 		return 1;
 	}
 	for (k = 0; k < 3; k++)
-		if ((rc = number(rd, f[col[use[k]]],
+		if ((rc = cell(rd, f, col[use[k]],
 		    flop_column_channel_name((enum flop_col_channel)use[k]),
 		    lo[use[k]], hi[use[k]], &v[k])) != ERR_OK) {
 			if (where[0] != '\0')
@@ -627,7 +650,7 @@ row_illum(struct reader *rd, char **f, const flop_col_geom *g, double *illum)
 	int rc;
 
 	if (rd->c_illum >= 0 && f[rd->c_illum][0] != '\0') {
-		if ((rc = number(rd, f[rd->c_illum], "illumination angle", -360,
+		if ((rc = cell(rd, f, rd->c_illum, "illumination angle", -360,
 		    360, &col)) != ERR_OK)
 			return rc;
 		if (g->has_illum && fabs(col - g->illum) > ANGLE_TOL)
@@ -667,9 +690,10 @@ long_row(struct reader *rd, char **f)
 
 		/* an angle, or a label such as as15 */
 		memset(&g, 0, sizeof g);
-		if (flop_column_geometry(t, strlen(t), &g) != 0 &&
+		if ((rc = alone(rd, f, rd->c_aspec, "aspecular angle")) != ERR_OK ||
+		    (flop_column_geometry(t, strlen(t), &g) != 0 &&
 		    (rc = number(rd, t, "aspecular angle", -360, 360, &g.aspec))
-		    != ERR_OK)
+		    != ERR_OK))
 			return rc;
 		if (g.az != 0.0)
 			return out_of_plane(rd, t, &skip);
@@ -824,7 +848,7 @@ split_copy(const char *text, char delim, char *buf, size_t size,
 	const char *why;
 
 	snprintf(buf, size, "%s", text);
-	return flop_text_split(buf, delim, h->f, FLOP_TEXT_MAX_FIELDS, &h->n,
+	return flop_text_split(buf, delim, h->f, NULL, FLOP_TEXT_MAX_FIELDS, &h->n,
 		&why);
 }
 
@@ -901,7 +925,7 @@ named_columns(struct reader *rd, const char *text, struct header *h,
 
 	if ((names = strdup(rd->columns)) == NULL)
 		return err_set(rd->e, ERR_NOMEM, "out of memory");
-	if (flop_text_split(names, ',', h->f, FLOP_TEXT_MAX_FIELDS, &h->n, &why)
+	if (flop_text_split(names, ',', h->f, NULL, FLOP_TEXT_MAX_FIELDS, &h->n, &why)
 	    != 0) {
 		free(names);
 		return err_set_at(rd->e, ERR_INPUT, rd->file, rd->line,
@@ -971,7 +995,7 @@ one_line(struct reader *rd, char *text, struct header *h, char *buf,
 		if ((rc = named_columns(rd, text, h, buf, size)) != ERR_OK)
 			return rc;
 	}
-	if (flop_text_split(text, rd->delim, h->f, FLOP_TEXT_MAX_FIELDS, &n,
+	if (flop_text_split(text, rd->delim, h->f, rd->pad, FLOP_TEXT_MAX_FIELDS, &n,
 	    &why) != 0)
 		return err_set_at(rd->e, ERR_INPUT, rd->file, rd->line, "%s", why);
 	if (n == 0)
@@ -980,8 +1004,10 @@ one_line(struct reader *rd, char *text, struct header *h, char *buf,
 		return err_set_at(rd->e, ERR_INPUT, rd->file, rd->line,
 			"expected %d fields, found %d", rd->nfields, n);
 	/* missing fields at the end are empty */
-	for (; n < rd->nfields; n++)
+	for (; n < rd->nfields; n++) {
 		h->f[n] = text + strlen(text);
+		rd->pad[n] = 0;
+	}
 	return rd->layout == LAYOUT_WIDE ? wide_row(rd, h->f) : long_row(rd, h->f);
 }
 
@@ -1066,8 +1092,8 @@ flop_read_path(const char *path, int flags, const char *columns,
 
 	if (fp == NULL)
 		return err_set_errno(e, "cannot open", path);
-	rc = flop_read_columns(fp, is_stdin ? "<stdin>" : path, flags, columns,
-		set, e);
+	rc = flop_read_columns(fp, is_stdin ? "standard input" : path, flags,
+		columns, set, e);
 	if (!is_stdin)
 		fclose(fp);
 	return rc;

@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "radout/radw.h"
+
 static void
 print_angles(FILE *fp, const flop_curve *c)
 {
@@ -85,18 +87,12 @@ flop_report_energy(FILE *fp, const char *lead, const flop_result *x)
 
 /* ---- Radiance materials --------------------------------------------------------- */
 
-/* A sample name as one Radiance word. */
+/* A sample name as one Radiance word, by the writers' rule. */
 void
 flop_report_material_name(const flop_plan *p, const flop_result *r,
 	char *out, size_t size)
 {
-	size_t i;
-
-	snprintf(out, size, "%s", p->name != NULL ? p->name : r->s->name);
-	for (i = 0; out[i] != '\0'; i++)
-		if (out[i] == ' ' || out[i] == '\t' || out[i] == '"' ||
-		    out[i] == '#' || out[i] == '!')
-			out[i] = '_';
+	radw_word_make(p->name != NULL ? p->name : r->s->name, out, size);
 }
 
 /* One material a result, each after comments that say how it was made. */

@@ -33,8 +33,8 @@ ends_field(char c, char delim)
 }
 
 int
-flop_text_split(char *line, char delim, char **f, int max, int *n,
-	const char **why)
+flop_text_split(char *line, char delim, char **f, unsigned char *padded,
+	int max, int *n, const char **why)
 {
 	char *p = line;
 	int k = 0;
@@ -47,7 +47,7 @@ flop_text_split(char *line, char delim, char **f, int max, int *n,
 			return 0;
 	}
 	for (;;) {
-		char *start;
+		char *start, *field = p;
 		int quoted = 0;
 
 		if (k == max) {
@@ -89,14 +89,25 @@ flop_text_split(char *line, char delim, char **f, int max, int *n,
 				p++;
 		}
 		f[k++] = start;
+		if (padded != NULL)
+			padded[k - 1] = 0;
 		if (*p == '\0') {
-			if (!quoted)
+			if (!quoted) {
 				f[k - 1] = trim(start);
+				/* blanks ending the line are not the field's */
+				if (padded != NULL && delim != ' ')
+					padded[k - 1] = start != field;
+			}
 			break;
 		}
 		*p++ = '\0';
-		if (!quoted)
+		if (!quoted) {
+			size_t len = strlen(start);
+
 			f[k - 1] = trim(start);
+			if (padded != NULL && delim != ' ')
+				padded[k - 1] = start != field || strlen(f[k - 1]) != len;
+		}
 		if (delim == ' ') {
 			while (is_blank(*p))
 				p++;

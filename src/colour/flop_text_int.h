@@ -20,9 +20,12 @@
 extern const char flop_text_delimiters[4];
 
 /* Split line in place at delim.  Fields go to f (at most max); *n is their
- * count.  Returns 0, or -1 with a static reason in *why. */
-int flop_text_split(char *line, char delim, char **f, int max, int *n,
-	const char **why);
+ * count.  padded (may be NULL) gets 1 for an unquoted field that had
+ * blanks before it, or after it before a delimiter, when delim is not
+ * blank runs: a number must stand alone in its field.  Returns 0, or -1
+ * with a static reason in *why. */
+int flop_text_split(char *line, char delim, char **f, unsigned char *padded,
+	int max, int *n, const char **why);
 
 /* A comment line: its first non-blank character is '#'. */
 int flop_text_is_comment(const char *line);

@@ -54,7 +54,7 @@ ok semi "$ex/lab-semicolon.csv"
 ok lch "$ex/lch.csv"
 ok names "$ex/names.csv"
 grep -q "^# flopfit: sample 'Panel \"A\" #1, lot 7' (.*names.csv:2)" "$tmp/names.rad" &&
-	grep -q '^void BRTDfunc Panel__A___1,_lot_7$' "$tmp/names.rad" ||
+	grep -q '^void BRTDfunc Panel__A__#1,_lot_7$' "$tmp/names.rad" ||
 	fail "names: the quoted panel"
 
 # ---- the same paints in every form: the same fits (D65/10 white) ------------

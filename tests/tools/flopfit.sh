@@ -144,7 +144,7 @@ flopfit <"$tmp/label.txt" | cut -f 1,3- >"$tmp/o2"
 flopfit "$tmp/wide.csv" | cut -f 1,3- >"$tmp/o3"
 cmp -s "$tmp/o1" "$tmp/o2" || fail "label layout differs from the long one"
 cmp -s "$tmp/o1" "$tmp/o3" || fail "wide layout differs from the long one"
-[ "$(flopfit <"$tmp/label.txt" | awk -F '\t' 'NR == 2 { print $2 }')" = "<stdin>" ] ||
+[ "$(flopfit <"$tmp/label.txt" | awk -F '\t' 'NR == 2 { print $2 }')" = "standard input" ] ||
 	fail "stdin name"
 # sample filter
 [ "$(flopfit -select 'gold*' -interp quad "$paints" | wc -l)" -eq 4 ] || fail "-s gold*"

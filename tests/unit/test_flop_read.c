@@ -94,13 +94,28 @@ test_text_split(void **state)
 	int n;
 
 	(void)state;
-	assert_int_equal(flop_text_split(line, ',', f, 8, &n, &why), 0);
+	assert_int_equal(flop_text_split(line, ',', f, NULL, 8, &n, &why), 0);
 	assert_int_equal(n, 4);     /* trailing empty fields dropped */
 	assert_string_equal(f[0], "a");
 	assert_string_equal(f[1], "b,\"c\" #d");
 	assert_string_equal(f[2], "");
 	assert_string_equal(f[3], "e#f");
-	assert_int_equal(flop_text_split(blanks, ' ', f, 8, &n, &why), 0);
+	{
+		/* blanks around an unquoted field are marked, not those ending
+		 * the line or around a quoted one */
+		char padded_line[] = "a, 1,2 ,\" q \" ,3,  4  ";
+		unsigned char pad[8];
+		static const unsigned char want[6] = { 0, 1, 1, 0, 0, 1 };
+		int k;
+
+		assert_int_equal(flop_text_split(padded_line, ',', f, pad, 8, &n,
+			&why), 0);
+		assert_int_equal(n, 6);
+		assert_string_equal(f[5], "4");
+		for (k = 0; k < 6; k++)
+			assert_int_equal(pad[k], want[k]);
+	}
+	assert_int_equal(flop_text_split(blanks, ' ', f, NULL, 8, &n, &why), 0);
 	assert_int_equal(n, 3);
 	assert_string_equal(f[1], "y z");
 	/* a decimal comma only where ',' is not the delimiter */
@@ -112,9 +127,9 @@ test_text_split(void **state)
 		char q[] = "\"open";
 		char t[] = "\"x\"y";
 
-		assert_int_equal(flop_text_split(q, ',', f, 8, &n, &why), -1);
+		assert_int_equal(flop_text_split(q, ',', f, NULL, 8, &n, &why), -1);
 		assert_string_equal(why, "unterminated quote");
-		assert_int_equal(flop_text_split(t, ',', f, 8, &n, &why), -1);
+		assert_int_equal(flop_text_split(t, ',', f, NULL, 8, &n, &why), -1);
 		assert_string_equal(why, "text after a closing quote");
 	}
 	{
@@ -721,6 +736,10 @@ test_read_errors(void **state)
 		{ H "p,45,15,90,1,2\np,45,45,5O,3,4\np,45,110,20,5,6\n", 3,
 			"L*: '5O' is not a number" },
 		{ H "p,45,15,90,1,2\np,45,45,50,,4\n", 3, "a*: missing number" },
+		{ H "p,45,15, 60,1,2\n", 2, "L*: '60' has blanks around it" },
+		{ H "p,45,15,60,1 ,2\n", 2, "a*: '1' has blanks around it" },
+		{ H "p,45, 15,60,1,2\n", 2, "aspecular angle: '15' has blanks" },
+		{ H "p, 45,15,60,1,2\n", 2, "illumination angle: '45' has blanks" },
 		{ H "p,45,15,90,1,2\np,45,4x5,50,3,4\n", 3, "aspecular angle: '4x5'" },
 		{ "s,geom,L,a,b\np,45as15,90,1,2\np,45xs45,50,3,4\n", 3,
 			"unknown geometry label '45xs45'" },
