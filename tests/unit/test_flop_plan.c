@@ -45,18 +45,6 @@ report(const flop_plan *p, const flop_result *r, int n)
 	return text;
 }
 
-static const flop_sample *
-find(const flop_set *set, const char *name)
-{
-	int i;
-
-	for (i = 0; i < set->n; i++)
-		if (strcmp(set->s[i].name, name) == 0)
-			return &set->s[i];
-	fail_msg("no sample '%s'", name);
-	return NULL;
-}
-
 static void
 test_outputs(void **state)
 {
@@ -173,18 +161,18 @@ test_select(void **state)
 	assert_int_equal(read_text(text, &set, &e), ERR_OK);
 	assert_int_equal(set.n, 3);
 	flop_plan_init(&p);
-	assert_true(flop_plan_selects(&p, find(&set, "silver")));
+	assert_true(flop_plan_selects(&p, test_sample_named(&set, "silver")));
 	/* a pattern matches the panel's name or the sample's */
 	p.include[p.ninclude++] = "gold*";
-	assert_true(flop_plan_selects(&p, find(&set, "gold A @15")));
-	assert_true(flop_plan_selects(&p, find(&set, "gold A @45")));
-	assert_false(flop_plan_selects(&p, find(&set, "silver")));
+	assert_true(flop_plan_selects(&p, test_sample_named(&set, "gold A @15")));
+	assert_true(flop_plan_selects(&p, test_sample_named(&set, "gold A @45")));
+	assert_false(flop_plan_selects(&p, test_sample_named(&set, "silver")));
 	p.exclude[p.nexclude++] = "* @15";
-	assert_false(flop_plan_selects(&p, find(&set, "gold A @15")));
-	assert_true(flop_plan_selects(&p, find(&set, "gold A @45")));
+	assert_false(flop_plan_selects(&p, test_sample_named(&set, "gold A @15")));
+	assert_true(flop_plan_selects(&p, test_sample_named(&set, "gold A @45")));
 	flop_plan_init(&p);
 	assert_int_equal(flop_plan_illums(&p, "-illum", "45", &e), ERR_OK);
-	assert_false(flop_plan_selects(&p, find(&set, "gold A @15")));
+	assert_false(flop_plan_selects(&p, test_sample_named(&set, "gold A @15")));
 	/* select keeps the chosen ones in order */
 	assert_int_equal(flop_plan_select(&p, &set), 2);
 	assert_int_equal(set.n, 2);
@@ -260,7 +248,7 @@ test_fit_scoring(void **state)
 
 	(void)state;
 	test_read_paints(&set);
-	s = find(&set, "silver-metallic-paint");
+	s = test_sample_named(&set, "silver-metallic-paint");
 	err_clear(&e);
 	assert_int_equal(lab_space_init(&sp, "d65/2", "srgb", &e), ERR_OK);
 	/* every positive angle: leave out 25, 45 and 75 in turn (not the

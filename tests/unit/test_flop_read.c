@@ -6,6 +6,7 @@
  * long, wide and ';' forms give the same readings.
  */
 #include "testutil.h"
+#include "testutil_paints.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -68,18 +69,6 @@ has_note(const flop_set *set, const char *text)
 		if (strstr(set->notes[i], text) != NULL)
 			return 1;
 	return 0;
-}
-
-static const flop_sample *
-sample_named(const flop_set *set, const char *name)
-{
-	int i;
-
-	for (i = 0; i < set->n; i++)
-		if (strcmp(set->s[i].name, name) == 0)
-			return &set->s[i];
-	fail_msg("no sample '%s'", name);
-	return NULL;
 }
 
 /* ---- text and column names ---------------------------------------------------- */
@@ -504,8 +493,8 @@ test_read_two_illuminations(void **state)
 	flop_set_init(&set);
 	read_fixture("ma-t12-long.csv", NULL, &set);
 	assert_int_equal(set.n, 6);
-	s15 = sample_named(&set, "gold-metallic-paint @15");
-	s45 = sample_named(&set, "gold-metallic-paint @45");
+	s15 = test_sample_named(&set, "gold-metallic-paint @15");
+	s45 = test_sample_named(&set, "gold-metallic-paint @45");
 	assert_string_equal(s15->panel, "gold-metallic-paint");
 	assert_close(s15->illumination, 15, 0, 0);
 	assert_close(s45->illumination, 45, 0, 0);
@@ -571,7 +560,7 @@ test_read_forms_agree(void **state)
 
 			snprintf(name, sizeof name, "%s @45", f == 2 ? (i == 0 ?
 				"silver-metallic-paint" : "gold-metallic-paint") : s->name);
-			r = sample_named(&ref, name);
+			r = test_sample_named(&ref, name);
 			assert_int_equal(s->n, r->n);
 			for (j = 0; j < s->n; j++) {
 				assert_close(s->r[j].aspecular, r->r[j].aspecular, 0, 0);
@@ -841,7 +830,7 @@ test_read_appends(void **state)
 
 /* The shipped paint data still reads: 17 paints, a note on -15. */
 static void
-test_read_paints(void **state)
+test_read_shipped_paints(void **state)
 {
 	const char *path =
 		test_path("tests/data/paints/derived_multiangle_lab.csv");
@@ -882,7 +871,7 @@ main(void)
 		cmocka_unit_test(test_read_white),
 		cmocka_unit_test(test_read_errors),
 		cmocka_unit_test(test_read_appends),
-		cmocka_unit_test(test_read_paints),
+		cmocka_unit_test(test_read_shipped_paints),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,6 +1,8 @@
 #include "testutil.h"
 #include "testutil_paints.h"
 
+#include <string.h>
+
 void
 test_read_paints(flop_set *set)
 {
@@ -16,4 +18,16 @@ test_read_paints(flop_set *set)
 		fail_msg("%s:%ld: %s", e.file, e.line, e.msg);
 	fclose(fp);
 	assert_int_equal(set->n, 17);
+}
+
+const flop_sample *
+test_sample_named(const flop_set *set, const char *name)
+{
+	int i;
+
+	for (i = 0; i < set->n; i++)
+		if (strcmp(set->s[i].name, name) == 0)
+			return &set->s[i];
+	fail_msg("no sample '%s'", name);
+	return NULL;
 }

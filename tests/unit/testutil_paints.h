@@ -12,4 +12,7 @@
  * with the reader's message if it refuses them. */
 void test_read_paints(flop_set *set);
 
+/* The sample of set with that name; fails the test when there is none. */
+const flop_sample *test_sample_named(const flop_set *set, const char *name);
+
 #endif
