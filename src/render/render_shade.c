@@ -825,6 +825,22 @@ tex_state_from(const shade_pt *sp, tex_state *ts)
  * mixes their perturbations and colours by its coefficient (raytrace.c's
  * raymixture).  The chain runs from modifier m while it holds textures.
  */
+/* The ray variables a texture, pattern or mixture sees at sp, with the
+ * normal perturbed so far pn. */
+static void
+texture_ray(const shade_pt *sp, vec3 pn, rt_func_ray *r)
+{
+	memset(r, 0, sizeof *r);
+	r->d = sp->d;
+	r->p = sp->p;
+	r->n = sp->ng;
+	r->rdot = sp->rod;
+	r->np = pn;
+	r->rdotp = -v3_dot(sp->d, pn);
+	r->col[0] = r->col[1] = r->col[2] = 1;
+	r->t = sp->t;
+}
+
 static void
 run_chain(rt_thread *t, const shade_pt *sp, int m, tex_state *ts)
 {
@@ -836,15 +852,7 @@ run_chain(rt_thread *t, const shade_pt *sp, int m, tex_state *ts)
 		rt_func_ray r;
 		vec3 dp, sum;
 
-		memset(&r, 0, sizeof r);
-		r.d = sp->d;
-		r.p = sp->p;
-		r.n = sp->ng;
-		r.rdot = sp->rod;
-		r.np = ts->pn;
-		r.rdotp = -v3_dot(sp->d, ts->pn);
-		r.col[0] = r.col[1] = r.col[2] = 1;
-		r.t = sp->t;
+		texture_ray(sp, ts->pn, &r);
 		if (mm->kind == RT_MIXTEX) {
 			double v[3], k;
 			tex_state side[2];
@@ -1065,15 +1073,7 @@ mix_share(rt_thread *t, const rt_mat *m, const shade_pt *sp, double *k)
 	rt_func_ray r;
 	double v[3];
 
-	memset(&r, 0, sizeof r);
-	r.d = sp->d;
-	r.p = sp->p;
-	r.n = sp->ng;
-	r.rdot = sp->rod;
-	r.np = sp->rod < 0 ? v3_scale(sp->n, -1) : sp->n;
-	r.rdotp = -v3_dot(sp->d, r.np);
-	r.col[0] = r.col[1] = r.col[2] = 1;
-	r.t = sp->t;
+	texture_ray(sp, sp->rod < 0 ? v3_scale(sp->n, -1) : sp->n, &r);
 	if (rt_func_values(t, m, &r, v) != 0) {
 		t->st.func_errors++;
 		return 0;
