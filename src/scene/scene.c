@@ -2,7 +2,8 @@
  * scene.c -- reader for Radiance scene descriptions.
  *
  * The input is read whole into memory and cut into whitespace-separated
- * words (scene_lex.c); "#" comments and "!command" lines (scene_cmd.c) are
+ * words (scene_lex.c; quotes may enclose parts of a word, as Radiance
+ * reads them); "#" comments and "!command" lines (scene_cmd.c) are
  * recognised only where a primitive may start, as Radiance does.  Argument
  * lists are grown as their words arrive, so a hostile count costs nothing
  * before the words exist.  The types and their checks are in scene_kinds.c.
@@ -42,6 +43,9 @@ scene_free(scene *s)
 		prim_free(&s->surf[i]);
 	for (i = 0; i < s->nfiles; i++)
 		free(s->files[i]);
+	for (i = 0; i < s->nwords; i++)
+		free(s->words[i]);
+	free(s->words);
 	free(s->mat);
 	free(s->surf);
 	free(s->files);

@@ -106,6 +106,8 @@ typedef struct scene {
 	int capmat, capsurf;
 	char **files;
 	int nfiles, capfiles;
+	char **words;           /* quoted words without their quotes */
+	int nwords, capwords;
 	int depth;              /* nesting of !commands */
 } scene;
 

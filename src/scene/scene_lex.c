@@ -86,11 +86,43 @@ scene_skip_space(scene_reader *r, int *rc)
 	return 0;
 }
 
+/* The word w without its quotes, in a copy the scene owns. */
+static int
+unquote(scene_reader *r, scene_word *w)
+{
+	scene *s = r->s;
+	char *out, quote = 0;
+	size_t i, n = 0;
+
+	if (scene_grow((void **)&s->words, &s->capwords, s->nwords + 1,
+		sizeof *s->words) != 0 || (out = malloc(w->len + 1)) == NULL)
+		return scene_nomem(r);
+	for (i = 0; i < w->len; i++) {
+		char c = w->p[i];
+
+		if (quote && c == quote)
+			quote = 0;
+		else if (!quote && (c == '\'' || c == '"'))
+			quote = c;
+		else
+			out[n++] = c;
+	}
+	out[n] = '\0';
+	s->words[s->nwords++] = out;
+	if (n == 0)
+		return err_set_at(r->e, ERR_INPUT, r->file, w->line,
+			"an empty quoted word");
+	w->p = out;
+	w->len = n;
+	return ERR_OK;
+}
+
 /* Next word; ERR_OK with w->len 0 at the end of input. */
 int
 scene_next_word(scene_reader *r, scene_word *w)
 {
-	int rc;
+	int rc, quoted = 0;
+	char quote = 0;
 
 	w->len = 0;
 	w->line = r->line;
@@ -98,17 +130,30 @@ scene_next_word(scene_reader *r, scene_word *w)
 		return rc;
 	w->p = r->p;
 	w->line = r->line;
-	while (r->p < r->end && !is_space((unsigned char)*r->p)) {
+	/* quotes (' or ") may enclose any part of a word, blanks too, and
+	 * are not part of it (Radiance's fgetword; ies2rad quotes names) */
+	while (r->p < r->end && (quote || !is_space((unsigned char)*r->p))) {
 		unsigned char c = (unsigned char)*r->p;
 
-		if (c < 0x20 || c == 0x7f)
+		if (c == '\n')
+			return err_set_at(r->e, ERR_INPUT, r->file, w->line,
+				"%c without its closing %c on the same line", quote,
+				quote);
+		if ((c < 0x20 && c != '\t') || c == 0x7f)
 			return err_set_at(r->e, ERR_INPUT, r->file, r->line,
 				"unexpected byte 0x%02x (not a scene file?)", c);
+		if (quote && c == quote)
+			quote = 0;
+		else if (!quote && (c == '\'' || c == '"'))
+			quote = c, quoted = 1;
 		r->p++;
 	}
+	if (quote)
+		return err_set_at(r->e, ERR_INPUT, r->file, w->line,
+			"%c without its closing %c", quote, quote);
 	w->len = (size_t)(r->p - w->p);
 	r->last = w->line;
-	return ERR_OK;
+	return quoted ? unquote(r, w) : ERR_OK;
 }
 
 int

@@ -828,6 +828,33 @@ test_data_patterns(void **state)
 	rmdir(data_dir);
 }
 
+/* ---- quoted words ----------------------------------------------------------- */
+
+/* Quotes enclose any part of a word and are not part of it (ies2rad
+ * writes 'void' brightdata 'lamp_dist'); an open quote is an error at
+ * its line. */
+static void
+test_quoted_words(void **state)
+{
+	static const char text[] =
+		"'void' \"plastic\" 'a b'c 0 0 5 .5 .5 .5 0 0\n"
+		"'a bc' sphere s 0 0 4 0 0 0 1\n";
+	scene s;
+	err_rec e;
+
+	(void)state;
+	scene_init(&s);
+	assert_int_equal(scene_read_text(&s, text, strlen(text), "t.rad", NULL,
+		&e), ERR_OK);
+	assert_int_equal(s.nmat, 1);
+	assert_string_equal(s.mat[0].name, "a bc");
+	assert_int_equal(s.surf[0].modifier, 0);
+	scene_free(&s);
+	refused("void plastic 'open 0 0 5 .5 .5 .5 0 0\n", 1, "closing '");
+	refused("void plastic m 0 0 5 .5 .5 .5 0 0\nm sphere '' 0 0 4 0 0 0 1\n",
+		2, "empty quoted word");
+}
+
 int
 main(void)
 {
@@ -845,6 +872,7 @@ main(void)
 		cmocka_unit_test(test_illum),
 		cmocka_unit_test(test_mixfunc),
 		cmocka_unit_test(test_data_patterns),
+		cmocka_unit_test(test_quoted_words),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
