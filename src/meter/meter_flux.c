@@ -281,7 +281,7 @@ inner_integrand(const double *x, void *vctx, unsigned fdim, double *fval,
 		return 0;
 	}
 	rl = to_local(&c->frame, r);
-	rho = c->ks * c->b->model->lobe(c->b->p, c->s_local, rl);
+	rho = c->ks * brdf_lobe(c->b, c->s_local, rl);
 	fval[0] = rho * cos_r * jac * dx * dy;
 	return 0;
 }
@@ -593,12 +593,14 @@ meter_flux_prepare(flux_ctx *c, const meter_geom *g, double offset,
 	c->frame = sample_frame_of(g);
 	/* the apertures lie across the plane of incidence and the tilt is
 	 * in it; every lobe is even in x and in y (brdf.h) */
-	c->symmetric = brdf_isotropic(b) || fmod(g->rotation, 90.0) == 0.0;
+	c->symmetric = !b->model->asymmetric &&
+	    (brdf_isotropic(b) || fmod(g->rotation, 90.0) == 0.0);
 	/* The flux is symmetric in source and receptor (the models are
 	 * reciprocal).  Integrate outside over the aperture that sees fewer
 	 * mirror-edge steps: the source for D523 (its image fits in the
 	 * receptor), the receptor for E430 (the source image overfills it). */
-	if (steps_inside(&c->rec, &c->src, c->frame.n) <
+	if (!b->model->asymmetric &&
+	    steps_inside(&c->rec, &c->src, c->frame.n) <
 	    steps_inside(&c->src, &c->rec, c->frame.n)) {
 		aperture t = c->src;
 

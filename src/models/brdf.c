@@ -109,11 +109,20 @@ brdf_isotropic(const brdf_inst *b)
 }
 
 double
+brdf_lobe(const brdf_inst *b, vec3 l, vec3 v)
+{
+	const brdf_model *m = b->model;
+
+	return m->lobe_ctx != NULL ? m->lobe_ctx(b->ctx, b->p, l, v) :
+	    m->lobe(b->p, l, v);
+}
+
+double
 brdf_spec(const brdf_inst *b, vec3 l, vec3 v)
 {
 	if (b->spec == 0.0 || !b->model->has_lobe)
 		return 0.0;
-	return b->spec * b->model->lobe(b->p, l, v);
+	return b->spec * brdf_lobe(b, l, v);
 }
 
 void

@@ -54,6 +54,14 @@ typedef struct brdf_model {
 				   Gaussian; the meter maps it in polar cells */
 	/* Specular lobe f(p; l, v) in 1/sr, 0 below the horizon. */
 	double (*lobe)(const double *p, vec3 l, vec3 v);
+	/* Instead of lobe, for a model whose lobe is more than numbers (a
+	 * function material read from a file): called with the instance's
+	 * ctx.  May be NULL. */
+	double (*lobe_ctx)(void *ctx, const double *p, vec3 l, vec3 v);
+	/* 1 when the lobe need be neither unchanged under the mirrorings
+	 * above nor reciprocal (a function of unknown symmetry): the meter
+	 * integrates it whole, light from the source aperture. */
+	int asymmetric;
 	/* Angular standard deviation (radians) of the reflected lobe about
 	 * the mirror direction near normal incidence; tells the meter where
 	 * to refine.  */
@@ -74,6 +82,7 @@ typedef struct brdf_inst {
 	int metal;              /* 1: highlight coloured by C */
 	double p[BRDF_MAX_PARAMS];
 	unsigned set;           /* bit i: p[i] was given explicitly */
+	void *ctx;              /* what model->lobe_ctx evaluates, or NULL */
 } brdf_inst;
 
 int brdf_count(void);
@@ -93,6 +102,8 @@ int brdf_inst_finish(brdf_inst *b, err_rec *e);
 /* 1 when the lobe is symmetric under rotations about the normal. */
 int brdf_isotropic(const brdf_inst *b);
 
+/* The lobe f(p; l, v) of b's model (through lobe_ctx when it has one). */
+double brdf_lobe(const brdf_inst *b, vec3 l, vec3 v);
 /* Specular lobe f times s (no colour): the part the meter scales by
  * Fresnel when the model has none. */
 double brdf_spec(const brdf_inst *b, vec3 l, vec3 v);
