@@ -11,6 +11,7 @@
 #include "base/num.h"
 #include "base/parse.h"
 #include "fit/fit.h"
+#include "matread/mread.h"
 #include "meter/meter.h"
 #include "tool.h"
 
@@ -134,7 +135,7 @@ fresnel_applied(const brdf_inst *b, const meter_opts *o)
 /* One reading per instrument; rows of text. */
 static int
 print_readings(FILE *fp, const selection *sel, const brdf_inst *b,
-	const meter_opts *o, int human, int *unconverged)
+	mread_mat *mm, const meter_opts *o, int human, int *unconverged)
 {
 	meter_work w;
 	err_rec e;
@@ -152,7 +153,8 @@ print_readings(FILE *fp, const selection *sel, const brdf_inst *b,
 		meter_reading r;
 
 		err_clear(&e);
-		if ((rc = meter_read(m, &m->geom, b, o, &w, &r, &e)) != ERR_OK)
+		if ((rc = meter_read(m, &m->geom, b, o, &w, &r, &e)) != ERR_OK ||
+		    (mm != NULL && (rc = mread_check(mm, &e)) != ERR_OK))
 			break;
 		if (r.status != METER_CONVERGED) {
 			fprintf(stderr, "%s: %s: %s\n", prog, m->id, r.note);
@@ -287,17 +289,26 @@ print_sweep(FILE *fp, const selection *sel, const brdf_inst *base,
 }
 
 static void
-print_material(FILE *fp, const brdf_inst *b, const meter_opts *o)
+print_material(FILE *fp, const brdf_inst *b, const mread_mat *mm,
+	const meter_opts *o)
 {
 	const brdf_model *m = b->model;
 	int k;
 
+	if (mm != NULL)
+		fprintf(fp, "material %s\n", mread_title(mm));
 	fprintf(fp, "model %s: %s\n", m->name, m->summary);
-	fprintf(fp, "colour %g %g %g, specularity %g, %s", b->colour[0],
-	    b->colour[1], b->colour[2], b->spec, b->metal ? "metal" : "plastic");
-	for (k = 0; k < m->nparams; k++)
-		fprintf(fp, ", %s %g", m->params[k].name, b->p[k]);
-	fprintf(fp, "\nFresnel scaling: %s\n", !o->fresnel_scale ? "off" :
+	if (mm == NULL || m->lobe_ctx == NULL) {
+		fprintf(fp, "colour %g %g %g, specularity %g, %s", b->colour[0],
+		    b->colour[1], b->colour[2], b->spec, b->metal ? "metal" :
+		    "plastic");
+		for (k = 0; k < m->nparams; k++)
+			fprintf(fp, ", %s %g", m->params[k].name, b->p[k]);
+		fprintf(fp, "\n");
+	}
+	if (mm != NULL && mread_note(mm)[0] != '\0')
+		fprintf(fp, "note: %s\n", mread_note(mm));
+	fprintf(fp, "Fresnel scaling: %s\n", !o->fresnel_scale ? "off" :
 	    m->has_fresnel ? "off (the model has its own Fresnel term)" :
 	    "specular part times F(standard, meter angle)");
 	fprintf(fp, "luminance weights: %s\n\n", o->weighting == BRDF_WEIGHT_SRGB ?
@@ -341,8 +352,8 @@ opt_output(const tool_opt *o, char **arg, err_rec *e)
 	return ERR_OK;
 }
 
-int
-main(int argc, char **argv)
+static int
+glossmeter_main(int argc, char **argv)
 {
 	tool_material tm, *cur = &tm;
 	geom_override go;
@@ -350,6 +361,7 @@ main(int argc, char **argv)
 	selection sel;
 	sweep sw;
 	brdf_inst b;
+	mread_mat *mm = NULL;
 	const char *ilist = NULL, *out = "-";
 	afile af;
 	const char *const weights[] = { "srgb", "radiance", NULL };
@@ -432,7 +444,8 @@ main(int argc, char **argv)
 		{ .name = "-a", .kind = TOOL_OLD, .new_name = "-atol" },
 		{ .name = NULL }
 	};
-	const tool_cmd cmd = { .prog = "glossmeter", .operands = "",
+	const tool_cmd cmd = { .prog = "glossmeter",
+		.operands = "[file [material]]", .max_ops = 2,
 		.about = "Standard gloss, haze and DOI readings of a reflection "
 		"model, integrated through the instruments' apertures.",
 		.shared = mat, .opts = opts, .more = "Geometry options reshape "
@@ -449,25 +462,57 @@ main(int argc, char **argv)
 		return tool_close_stdout(prog);
 	if (rc != 0)
 		return rc;
-	free(ops);
 	if (list) {
+		free(ops);
 		tool_list(stdout);
 		return tool_close_stdout(prog);
 	}
 	go.offset = fabs(go.offset);
 	err_clear(&e);
-	if ((rc = tool_material_make(&tm, &b, &e)) != ERR_OK)
-		return tool_fail(prog, &e);
+	if (nops > 0 && (do_sweep || strcmp(tm.model, "ward-gmd") != 0 ||
+	    tm.have_colour || tm.have_spec || tm.have_rough ||
+	    tm.have_rough_y || tm.npset || tm.metal)) {
+		fprintf(stderr, "%s: %s: the material comes from the file; %s "
+		    "options describe a model of their own\n", prog, ops[0],
+		    do_sweep ? "-sweep varies a model's parameter: the sweep and "
+		    "material" : "material");
+		free(ops);
+		return 1;
+	}
+	if (nops > 0) {
+		mread_opts mo;
+
+		mread_opts_init(&mo);
+		mo.raypath = tool_raypath();
+		mo.weighting = o.weighting;
+		rc = mread_load(ops[0], nops > 1 ? ops[1] : NULL, &mo, &mm, &e);
+		free(ops);
+		if (rc != ERR_OK)
+			return tool_fail(prog, &e);
+		b = *mread_inst(mm);
+		if (!human && mread_note(mm)[0] != '\0')
+			fprintf(stderr, "%s: %s: %s\n", prog, mread_title(mm),
+			    mread_note(mm));
+	} else {
+		free(ops);
+		if ((rc = tool_material_make(&tm, &b, &e)) != ERR_OK)
+			return tool_fail(prog, &e);
+	}
 	if (any_override(&go) && ilist == NULL)
 		ilist = "custom";
-	if (select_instruments(ilist, &go, &sel) != 0)
+	if (select_instruments(ilist, &go, &sel) != 0) {
+		mread_free(mm);
 		return 1;
-	if (afile_open(&af, out, &e) != ERR_OK)
+	}
+	if (afile_open(&af, out, &e) != ERR_OK) {
+		mread_free(mm);
 		return tool_fail(prog, &e);
+	}
 	if (human)
-		print_material(af.fp, &b, &o);
+		print_material(af.fp, &b, mm, &o);
 	rc = do_sweep ? print_sweep(af.fp, &sel, &b, &sw, &o, &unconverged) :
-	    print_readings(af.fp, &sel, &b, &o, human, &unconverged);
+	    print_readings(af.fp, &sel, &b, mm, &o, human, &unconverged);
+	mread_free(mm);
 	if (rc == 0 && afile_commit(&af, &e) != ERR_OK)
 		rc = tool_fail(prog, &e);
 	if (rc != 0) {
@@ -477,4 +522,10 @@ main(int argc, char **argv)
 	}
 	rc = tool_close_stdout(prog);
 	return rc != 0 ? rc : unconverged ? 1 : 0;
+}
+
+int
+main(int argc, char **argv)
+{
+	return tool_run_with_cal_stack(prog, glossmeter_main, argc, argv);
 }
