@@ -11,6 +11,7 @@
 #include "base/num.h"
 #include "base/parse.h"
 #include "fit/fit.h"
+#include "matread/mread.h"
 #include "radout/radw.h"
 #include "tool.h"
 
@@ -20,6 +21,7 @@ typedef struct options {
 	tool_material tm, like;
 	tool_material *cur;     /* what the material options set */
 	int have_like, list;
+	const char *like_file;  /* -like FILE: the reference read from it */
 	fit_request rq;         /* targets, quantities and ranges */
 	const char *match_list, *report_list;
 	fit_opts fo;
@@ -69,6 +71,8 @@ opt_like(const tool_opt *o, char **arg, err_rec *e)
 	if (op->have_like)
 		return err_set(e, ERR_INPUT, "-like given twice");
 	tool_material_init(&op->like, arg[1]);
+	if (brdf_find(arg[1]) == NULL && strchr(arg[1], '.') != NULL)
+		op->like_file = arg[1];
 	op->have_like = 1;
 	op->cur = &op->like;
 	return ERR_OK;
@@ -92,9 +96,10 @@ parse_args(int argc, char **argv, options *op)
 		  .dest = &op->rq, .metavar = "q lo hi", .help = "Search a fitted "
 		  "quantity between lo and hi." },
 		{ .name = "-like", .kind = TOOL_CALL, .nval = 1, .fn = opt_like,
-		  .dest = op, .metavar = "model", .help = "Targets from the "
-		  "readings of a reference material of this model, described by "
-		  "the material options after -like." },
+		  .dest = op, .metavar = "model|file", .help = "Targets from the "
+		  "readings of a reference material: of this model, described by "
+		  "the material options after -like, or read from the file "
+		  "(as glossmeter file reads it)." },
 		{ .name = "-match", .kind = TOOL_STRING, .dest = &op->match_list,
 		  .metavar = "id,...", .help = "The instruments -like matches "
 		  "(default d523-60, or d523-20,d523-60 for two quantities)." },
@@ -251,6 +256,7 @@ fit(options *op, fit_summary *sum, err_rec *e)
 {
 	const meter_instrument *report[FIT_MAX_REPORT];
 	brdf_inst b, ref;
+	mread_mat *mm = NULL;
 	int rc;
 
 	if ((rc = tool_material_make(&op->tm, &b, e)) != ERR_OK ||
@@ -265,15 +271,23 @@ fit(options *op, fit_summary *sum, err_rec *e)
 		op->rq.report = report;
 	if (op->have_like) {
 		inherit(&op->tm, &op->like);
-		if ((rc = tool_material_make(&op->like, &ref, e)) != ERR_OK)
+		rc = op->like_file != NULL ? mread_like(op->like_file,
+		    tool_raypath(), op->fo.meter.weighting, &mm, &ref, e) :
+		    tool_material_make(&op->like, &ref, e);
+		if (rc != ERR_OK)
 			return rc;
 		op->rq.like = &ref;
 	}
-	return fit_run(&b, &op->rq, &op->fo, sum, e);
+	rc = fit_run(&b, &op->rq, &op->fo, sum, e);
+	/* a function material's evaluation failure voids its readings */
+	if (rc == ERR_OK && mm != NULL)
+		rc = mread_check(mm, e);
+	mread_free(mm);
+	return rc;
 }
 
-int
-main(int argc, char **argv)
+static int
+glossfit_main(int argc, char **argv)
 {
 	/* static: the signal handler reads it until exit */
 	static afile_batch outs;
@@ -322,4 +336,11 @@ main(int argc, char **argv)
 	if (rc != ERR_OK)
 		return tool_fail(prog, &e);
 	return tool_close_stdout(prog);
+}
+
+/* -like FILE may evaluate a function material */
+int
+main(int argc, char **argv)
+{
+	return tool_run_with_cal_stack(prog, glossfit_main, argc, argv);
 }
