@@ -209,19 +209,23 @@ tool_instruments(const char *what, const char *list, int custom,
 		size_t len = strcspn(s, ",");
 		char id[64];
 
-		if (len > 0) {
-			if (*n == max)
-				return err_set(e, ERR_INPUT, "%s: at most %d instruments",
-					what, max);
-			snprintf(id, sizeof id, "%.*s", (int)len, s);
-			if (custom && strcmp(id, "custom") == 0)
-				out[*n] = NULL;
-			else if ((out[*n] = meter_instrument_find(id)) == NULL)
-				return err_set(e, ERR_INPUT, "%s: unknown instrument "
-					"'%.*s' (try -list)", what, (int)len, s);
-			++*n;
-		}
+		if (len == 0)
+			return err_set(e, ERR_INPUT, "%s: an empty item in '%s'",
+				what, list);
+		if (*n == max)
+			return err_set(e, ERR_INPUT, "%s: at most %d instruments",
+				what, max);
+		snprintf(id, sizeof id, "%.*s", (int)len, s);
+		if (custom && strcmp(id, "custom") == 0)
+			out[*n] = NULL;
+		else if ((out[*n] = meter_instrument_find(id)) == NULL)
+			return err_set(e, ERR_INPUT, "%s: unknown instrument "
+				"'%.*s' (try -list)", what, (int)len, s);
+		++*n;
 		s += len + (s[len] == ',');
+		if (*s == '\0' && s[-1] == ',')
+			return err_set(e, ERR_INPUT, "%s: an empty item in '%s'",
+				what, list);
 	}
 	if (*n == 0)
 		return err_set(e, ERR_INPUT, "%s names no instrument", what);

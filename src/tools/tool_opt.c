@@ -247,13 +247,21 @@ tool_parse(const tool_cmd *c, int argc, char **argv, char ***ops, int *nops)
 		i += want;
 	}
 	k = c->max_ops < 0 ? n : c->max_ops;
-	if (n < c->min_ops || n > k) {
+	if (n > k) {
+		/* name the first operand that has no place */
+		rc = k == 0 ? tool_usage_error(c, "unexpected operand '%s' (%s "
+			"takes none)", list[k], c->prog) : tool_usage_error(c,
+			"unexpected operand '%s' (%s), got %d", list[k],
+			c->operands, n);
+		free(list);
+		return rc;
+	}
+	if (n < c->min_ops) {
 		free(list);
 		if (c->min_ops == k)
 			return tool_usage_error(c, "%d operand%s expected (%s), got %d",
 				k, k == 1 ? "" : "s", c->operands, n);
-		return tool_usage_error(c, n < c->min_ops ? "too few operands "
-			"(%s), got %d" : "too many operands (%s), got %d",
+		return tool_usage_error(c, "too few operands (%s), got %d",
 			c->operands, n);
 	}
 	list[n] = NULL;
