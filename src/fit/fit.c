@@ -101,6 +101,9 @@ fit_quantity_find(const brdf_model *m, const char *name, int *which,
 		if (!m->has_lobe)
 			return err_set(e, ERR_INPUT, "%s has no specular lobe: its "
 				"specularity is 0", m->name);
+		if (m->whole_param > 0)
+			return err_set(e, ERR_INPUT, "%s is the whole BRDF: its "
+				"specularity is 1 (fit a parameter of its own)", m->name);
 		*which = FIT_SPEC;
 		return ERR_OK;
 	}

@@ -11,6 +11,8 @@
 static const brdf_model *const registry[] = {
 	&brdf_lambert, &brdf_phong, &brdf_ward, &brdf_ward_duer,
 	&brdf_ward_gmd, &brdf_cook_torrance, &brdf_ggx,
+	&brdf_gltf, &brdf_gltf_metal, &brdf_mitsuba_ggx, &brdf_mitsuba_beckmann,
+	&brdf_metal_ggx, &brdf_pbrt_coated,
 };
 
 int
@@ -78,6 +80,19 @@ brdf_inst_finish(brdf_inst *b, err_rec *e)
 
 		if (src >= 0 && !(b->set & (1u << i)))
 			b->p[i] = b->p[src];
+	}
+	if (m->whole_param > 0) {
+		int k = m->whole_param - 1;
+		double w[3];
+
+		brdf_weights(BRDF_WEIGHT_SRGB, w);
+		if (!(b->set & (1u << k)))
+			b->p[k] = w[0] * b->colour[0] + w[1] * b->colour[1] +
+				w[2] * b->colour[2];
+		if (b->spec != 1.0 || b->metal)
+			return err_set(e, ERR_INPUT, "%s: the lobe is the whole BRDF: "
+				"specularity 1 and no -metal (the model says what is "
+				"diffuse and what is metal)", m->name);
 	}
 	for (i = 0; i < 3; i++)
 		if (!(b->colour[i] >= 0.0 && b->colour[i] <= 1.0))

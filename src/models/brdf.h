@@ -62,6 +62,14 @@ typedef struct brdf_model {
 	 * above nor reciprocal (a function of unknown symmetry): the meter
 	 * integrates it whole, light from the source aperture. */
 	int asymmetric;
+	/* 1 + the index of the parameter that carries the colour's luminance
+	 * (sRGB weights) in a lobe that is the whole BRDF -- the renderers'
+	 * layered models, whose diffuse part depends on the angles, read by
+	 * the luminance the meter reads; 0 for the others.  brdf_inst_finish
+	 * sets it from the colour unless it was given, and the specularity
+	 * of such a model is 1 (no diffuse part besides the lobe) and it is
+	 * no metal. */
+	int whole_param;
 	/* Angular standard deviation (radians) of the reflected lobe about
 	 * the mirror direction near normal incidence; tells the meter where
 	 * to refine.  */

@@ -2,10 +2,21 @@
 #ifndef GONIO_BRDF_INT_H
 #define GONIO_BRDF_INT_H
 
+#include <math.h>
+
 #include "brdf.h"
 
 extern const brdf_model brdf_lambert, brdf_phong, brdf_ward, brdf_ward_duer,
-	brdf_ward_gmd, brdf_cook_torrance, brdf_ggx;
+	brdf_ward_gmd, brdf_cook_torrance, brdf_ggx, brdf_gltf, brdf_gltf_metal,
+	brdf_mitsuba_ggx, brdf_mitsuba_beckmann, brdf_metal_ggx,
+	brdf_pbrt_coated;
+
+/* Microfacet distributions per sr of half vectors (times cos^-1 of the
+ * half vector's angle, as D is defined) for roughness a, half vector h,
+ * and GGX's Smith Lambda at direction cosine cz (brdf_micro.c). */
+double brdf_beckmann_d(double a, vec3 h);
+double brdf_ggx_d(double a, vec3 h);
+double brdf_ggx_lambda(double a, double cz);
 
 /* Mirror of d about the +z normal. */
 static inline vec3 brdf_mirror(vec3 d) { return v3(-d.x, -d.y, d.z); }

@@ -15,8 +15,8 @@ half_tan2(vec3 h, double c2)
 	return (h.x * h.x + h.y * h.y) / c2;
 }
 
-static double
-beckmann_d(double m, vec3 h)
+double
+brdf_beckmann_d(double m, vec3 h)
 {
 	double c2 = h.z * h.z, t2 = half_tan2(h, c2);
 
@@ -33,7 +33,7 @@ ct_lobe(const double *p, vec3 l, vec3 v)
 		return 0.0;
 	vh = v3_dot(v, h);
 	g = fmin(1.0, fmin(2.0 * h.z * v.z / vh, 2.0 * h.z * l.z / vh));
-	return beckmann_d(m, h) * g * num_fresnel_dielectric(ior, vh) /
+	return brdf_beckmann_d(m, h) * g * num_fresnel_dielectric(ior, vh) /
 		(4.0 * l.z * v.z);
 }
 
@@ -51,7 +51,7 @@ ct_sample(const double *p, vec3 v, double u1, double u2, vec3 *l,
 {
 	vec3 h = brdf_ward_sample_half(p[0], p[0], u1, u2);
 
-	return brdf_light_from_half(v, h, beckmann_d(p[0], h) * h.z, l, pdf);
+	return brdf_light_from_half(v, h, brdf_beckmann_d(p[0], h) * h.z, l, pdf);
 }
 
 static double
@@ -61,7 +61,7 @@ ct_pdf(const double *p, vec3 l, vec3 v)
 
 	if (brdf_half_of(l, v, &h) != 0)
 		return 0.0;
-	return beckmann_d(p[0], h) * h.z / (4.0 * v3_dot(v, h));
+	return brdf_beckmann_d(p[0], h) * h.z / (4.0 * v3_dot(v, h));
 }
 
 const brdf_model brdf_cook_torrance = {
@@ -78,8 +78,8 @@ const brdf_model brdf_cook_torrance = {
 	.lobe = ct_lobe, .width = ct_width, .sample = ct_sample, .pdf = ct_pdf,
 };
 
-static double
-ggx_d(double a, vec3 h)
+double
+brdf_ggx_d(double a, vec3 h)
 {
 	double c2 = h.z * h.z, t2 = half_tan2(h, c2), q = 1.0 + t2 / (a * a);
 
@@ -87,8 +87,8 @@ ggx_d(double a, vec3 h)
 }
 
 /* Smith Lambda for GGX. */
-static double
-ggx_lambda(double a, double cz)
+double
+brdf_ggx_lambda(double a, double cz)
 {
 	double t2 = (1.0 - cz * cz) / (cz * cz);
 
@@ -104,8 +104,8 @@ ggx_lobe(const double *p, vec3 l, vec3 v)
 	if (brdf_half_of(l, v, &h) != 0)
 		return 0.0;
 	vh = v3_dot(v, h);
-	g = 1.0 / (1.0 + ggx_lambda(a, l.z) + ggx_lambda(a, v.z));
-	return ggx_d(a, h) * g * num_fresnel_dielectric(p[1], vh) /
+	g = 1.0 / (1.0 + brdf_ggx_lambda(a, l.z) + brdf_ggx_lambda(a, v.z));
+	return brdf_ggx_d(a, h) * g * num_fresnel_dielectric(p[1], vh) /
 		(4.0 * l.z * v.z);
 }
 
@@ -123,7 +123,7 @@ ggx_sample(const double *p, vec3 v, double u1, double u2, vec3 *l,
 	double a = p[0];
 	vec3 h = brdf_half_from(a * sqrt(u1 / (1.0 - u1)), 2.0 * NUM_PI * u2);
 
-	return brdf_light_from_half(v, h, ggx_d(a, h) * h.z, l, pdf);
+	return brdf_light_from_half(v, h, brdf_ggx_d(a, h) * h.z, l, pdf);
 }
 
 static double
@@ -133,7 +133,7 @@ ggx_pdf(const double *p, vec3 l, vec3 v)
 
 	if (brdf_half_of(l, v, &h) != 0)
 		return 0.0;
-	return ggx_d(p[0], h) * h.z / (4.0 * v3_dot(v, h));
+	return brdf_ggx_d(p[0], h) * h.z / (4.0 * v3_dot(v, h));
 }
 
 const brdf_model brdf_ggx = {

@@ -50,13 +50,14 @@ static void
 test_registry(void **state)
 {
 	static const char *names[] = { "lambert", "phong", "ward", "ward-duer",
-		"ward-gmd", "cook-torrance", "ggx" };
+		"ward-gmd", "cook-torrance", "ggx", "gltf", "gltf-metal",
+		"mitsuba-ggx", "mitsuba-beckmann", "metal-ggx", "pbrt-coated" };
 	size_t i;
 	brdf_inst b;
 	err_rec e;
 
 	(void)state;
-	assert_int_equal(brdf_count(), 7);
+	assert_int_equal(brdf_count(), 13);
 	for (i = 0; i < sizeof names / sizeof names[0]; i++)
 		assert_non_null(brdf_find(names[i]));
 	assert_null(brdf_find("plastik"));
@@ -352,6 +353,134 @@ test_sampling(void **state)
 	}
 }
 
+
+/* The renderers' models (brdf_layer.c): at a narrow lobe and no diffuse
+ * part the albedo is the Fresnel factor each renderer uses (Schlick's for
+ * glTF, the exact one otherwise, the colour for metal-ggx), and at a
+ * white base and no highlight the coated diffuse part of Mitsuba's and
+ * pbrt's reflects 1 - F(eta, cos v): what the interface lets out. */
+static double
+schlick(double f0, double c)
+{
+	return f0 + (1.0 - f0) * pow(1.0 - c, 5.0);
+}
+
+static brdf_inst
+make2(const char *name, const char *p1, double v1, const char *p2, double v2)
+{
+	brdf_inst b;
+	err_rec e;
+
+	brdf_inst_init(&b, brdf_find(name));
+	brdf_inst_set(&b, brdf_param_index(b.model, p1), v1);
+	if (p2 != NULL)
+		brdf_inst_set(&b, brdf_param_index(b.model, p2), v2);
+	assert_int_equal(brdf_inst_finish(&b, &e), ERR_OK);
+	return b;
+}
+
+static void
+test_render_models(void **state)
+{
+	static const double angles[] = { 0.0, 30.0, 60.0, 75.0 };
+	size_t k;
+
+	(void)state;
+	for (k = 0; k < sizeof angles / sizeof angles[0]; k++) {
+		double c = cos(angles[k] * NUM_DEGREE);
+		vec3 v = view_at(angles[k]);
+		brdf_inst b;
+
+		b = make2("gltf", "roughness", 0.03, "base_y", 0.0);
+		assert_close(albedo(&b, v, 0.02, 0), schlick(0.04, c), 0, 5e-3);
+		b = make2("gltf", "roughness", 0.03, "ior", 2.0);
+		b.p[3] = 0.0;
+		assert_close(albedo(&b, v, 0.02, 0), schlick(1.0 / 9.0, c), 0,
+		    5e-3);
+		b = make2("gltf-metal", "roughness", 0.03, "base_y", 0.6);
+		assert_close(albedo(&b, v, 0.02, 0), schlick(0.6, c), 0, 5e-3);
+		b = make2("mitsuba-ggx", "alpha", 1e-3, "diffuse_y", 0.0);
+		assert_close(albedo(&b, v, 0.02, 0),
+		    num_fresnel_dielectric(b.p[2], c), 0, 5e-3);
+		b = make2("mitsuba-beckmann", "alpha", 1e-3, "diffuse_y", 0.0);
+		assert_close(albedo(&b, v, 0.02, 0),
+		    num_fresnel_dielectric(b.p[2], c), 0, 5e-3);
+		b = make2("pbrt-coated", "roughness", 1e-3, "reflectance_y", 0.0);
+		assert_close(albedo(&b, v, 0.02, 0),
+		    num_fresnel_dielectric(1.5, c), 0, 5e-3);
+		b = make2("metal-ggx", "alpha", 1e-3, "metal_y", 0.7);
+		assert_close(albedo(&b, v, 0.02, 0), 0.7, 0, 5e-3);
+		/* the coated diffuse part alone */
+		b = make2("mitsuba-ggx", "ks", 0.0, "diffuse_y", 1.0);
+		assert_close(albedo(&b, v, 0.3, 1),
+		    1.0 - num_fresnel_dielectric(b.p[2], c), 0, 1e-5);
+	}
+}
+
+/* Every one keeps the albedo <= 1, white base included -- but glTF,
+ * whose Schlick mix of base and highlight is not energy conserving (a
+ * white base reflects up to 10 % more than it receives at 85 degrees),
+ * and the coated models, within 5e-3 at alpha 0.3: their diffuse part
+ * sees the smooth interface's transmittance beside the rough one's
+ * reflection (brdf_layer.c). */
+static void
+test_render_models_energy(void **state)
+{
+	static const double angles[] = { 0.0, 45.0, 70.0, 85.0 };
+	static const struct { const char *name, *p1; double v1;
+		const char *p2; double v2; } cases[] = {
+		{ "gltf", "roughness", 0.5, "base_y", 1.0 },
+		{ "gltf-metal", "roughness", 0.5, "base_y", 1.0 },
+		{ "mitsuba-ggx", "alpha", 0.3, "diffuse_y", 1.0 },
+		{ "mitsuba-beckmann", "alpha", 0.3, "diffuse_y", 1.0 },
+		{ "pbrt-coated", "roughness", 0.3, "reflectance_y", 1.0 },
+		{ "metal-ggx", "alpha", 0.3, "metal_y", 1.0 },
+	};
+	size_t i, k;
+
+	(void)state;
+	for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		brdf_inst b = make2(cases[i].name, cases[i].p1, cases[i].v1,
+		    cases[i].p2, cases[i].v2);
+
+		for (k = 0; k < sizeof angles / sizeof angles[0]; k++) {
+			double a = albedo(&b, view_at(angles[k]), 0.45, 1);
+
+			assert_true(a > 0.0);
+			if (!(a <= (i == 0 ? 1.1 : i <= 4 && i >= 2 ? 1.0 + 5e-3 :
+			    1.0 + 1e-6)))
+				fail_msg("%s at %g deg: albedo %.9g", cases[i].name,
+				    angles[k], a);
+		}
+	}
+}
+
+/* The colour sets the luminance the lobe carries unless it is given; the
+ * specularity of a whole-BRDF model is 1. */
+static void
+test_whole_param(void **state)
+{
+	brdf_inst b;
+	err_rec e;
+
+	(void)state;
+	brdf_inst_init(&b, brdf_find("gltf"));
+	b.colour[0] = 1.0;
+	b.colour[1] = b.colour[2] = 0.0;
+	assert_int_equal(brdf_inst_finish(&b, &e), ERR_OK);
+	assert_close(b.p[3], 0.2126, 0, 1e-12);
+	assert_true(b.spec == 1.0);
+	brdf_inst_set(&b, 3, 0.3);
+	assert_int_equal(brdf_inst_finish(&b, &e), ERR_OK);
+	assert_true(b.p[3] == 0.3);
+	b.spec = 0.5;
+	assert_int_equal(brdf_inst_finish(&b, &e), ERR_INPUT);
+	assert_non_null(strstr(e.msg, "specularity"));
+	b.spec = 1.0;
+	b.metal = 1;
+	assert_int_equal(brdf_inst_finish(&b, &e), ERR_INPUT);
+}
+
 int
 main(void)
 {
@@ -362,6 +491,9 @@ main(void)
 		cmocka_unit_test(test_narrow_lobe_albedo),
 		cmocka_unit_test(test_energy_bound),
 		cmocka_unit_test(test_sampling),
+		cmocka_unit_test(test_render_models),
+		cmocka_unit_test(test_render_models_energy),
+		cmocka_unit_test(test_whole_param),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
