@@ -12,147 +12,29 @@
 #include "base/parse.h"
 #include "fit/fit.h"
 #include "matread/mread.h"
+#include "report/report.h"
 #include "meter/meter.h"
 #include "tool.h"
 
 static const char *prog = "glossmeter";
 
-#define MAX_INSTR 32
-
-/* Geometry options: each one replaces one field of every instrument. */
-typedef struct geom_override {
-	double theta, src[2], rec[2], offset, std_ior, rotation, tilt;
-	int have_theta, have_src, have_rec, have_offset, have_std, have_rot,
-	    have_tilt;
-} geom_override;
-
-typedef struct selection {
-	meter_instrument ins[MAX_INSTR];
-	int n;
-} selection;
-
+/* Read every selected instrument and print a row for each; with mm, a
+ * failed evaluation of its function stops the table. */
 static int
-any_override(const geom_override *go)
-{
-	return go->have_theta || go->have_src || go->have_rec ||
-	    go->have_offset || go->have_std || go->have_rot || go->have_tilt;
-}
-
-static void
-apply_override(meter_instrument *ins, const geom_override *go)
-{
-	if (go->have_theta)
-		ins->geom.theta = go->theta;
-	if (go->have_src)
-		memcpy(ins->geom.src, go->src, sizeof go->src);
-	if (go->have_rec)
-		memcpy(ins->geom.rec, go->rec, sizeof go->rec);
-	if (go->have_offset)
-		ins->offset = go->offset;
-	if (go->have_std)
-		ins->geom.std_ior = go->std_ior;
-	if (go->have_rot)
-		ins->geom.rotation = go->rotation;
-	if (go->have_tilt)
-		ins->geom.tilt = go->tilt;
-}
-
-static int
-select_instruments(const char *list, const geom_override *go,
-	selection *sel)
-{
-	const meter_instrument *mi[MAX_INSTR];
-	err_rec e;
-	int i;
-
-	err_clear(&e);
-	if (list == NULL) {
-		for (sel->n = 0; sel->n < meter_instrument_count(); sel->n++)
-			mi[sel->n] = meter_instrument_at(sel->n);
-	} else if (tool_instruments("-i", list, 1, mi, MAX_INSTR, &sel->n, &e) !=
-	    ERR_OK) {
-		return tool_fail(prog, &e);
-	}
-	for (i = 0; i < sel->n; i++) {
-		meter_instrument *m = &sel->ins[i];
-
-		*m = mi[i] != NULL ? *mi[i] :
-		    meter_instrument_custom(go->have_offset ? go->offset : 0.0);
-		if (m->kind == METER_HAZE_INDEX) {
-			/* defined on the D523 instruments: only the sample's
-			 * turn and tilt and the standard apply */
-			geom_override sample = *go;
-
-			sample.have_theta = sample.have_src = sample.have_rec = 0;
-			sample.have_offset = 0;
-			apply_override(m, &sample);
-		} else {
-			apply_override(m, go);
-		}
-		if (m->kind == METER_GLOSS && m->offset != 0.0)
-			m->kind = METER_HAZE;
-		err_clear(&e);
-		if (meter_geom_check(&m->geom, m->offset, &e) != ERR_OK) {
-			fprintf(stderr, "%s: %s: %s\n", prog, m->id, e.msg);
-			return 1;
-		}
-	}
-	return 0;
-}
-
-static const char *
-status_name(int status)
-{
-	return status == METER_CONVERGED ? "converged" :
-	    status == METER_BUDGET ? "budget" : "undefined";
-}
-
-/* v in width columns with prec digits, %f (fixed) or %g, or a dash when
- * it is not finite. */
-static void
-print_num(FILE *fp, double v, int width, int prec, int fixed)
-{
-	if (!isfinite(v))
-		fprintf(fp, "%*s", width, "-");
-	else if (fixed)
-		fprintf(fp, "%*.*f", width, prec, v);
-	else
-		fprintf(fp, "%*.*g", width, prec, v);
-}
-
-static int has_sides(const meter_instrument *m)
-{
-	return m->kind == METER_HAZE || m->kind == METER_DOI;
-}
-
-/* Whether the lobe is scaled by the standard's Fresnel factor. */
-static int
-fresnel_applied(const brdf_inst *b, const meter_opts *o)
-{
-	return o->fresnel_scale && b->model->has_lobe && !b->model->has_fresnel;
-}
-
-/* One reading per instrument; rows of text. */
-static int
-print_readings(FILE *fp, const selection *sel, const brdf_inst *b,
+print_readings(FILE *fp, const report_sel *sel, const brdf_inst *b,
 	mread_mat *mm, const meter_opts *o, int human, int *unconverged)
 {
 	meter_work w;
 	err_rec e;
-	int i, rc = 0;
+	int i, rc;
 
 	meter_work_init(&w);
-	if (human)
-		fprintf(fp, "%-9s %-32s %12s %10s %10s\n", "instrument", "reading",
-		    "value", "error", "evals");
-	else
-		fprintf(fp, "instrument\treading\tvalue\terror\tevals\tstatus\t"
-		    "fresnel%s\n", o->sides ? "\tplus\tminus" : "");
-	for (i = 0; i < sel->n; i++) {
+	err_clear(&e);
+	rc = report_header(fp, o, human, &e);
+	for (i = 0; rc == ERR_OK && i < sel->n; i++) {
 		const meter_instrument *m = &sel->ins[i];
 		meter_reading r;
 
-		err_clear(&e);
 		if ((rc = meter_read(m, &m->geom, b, o, &w, &r, &e)) != ERR_OK ||
 		    (mm != NULL && (rc = mread_check(mm, &e)) != ERR_OK))
 			break;
@@ -160,48 +42,10 @@ print_readings(FILE *fp, const selection *sel, const brdf_inst *b,
 			fprintf(stderr, "%s: %s: %s\n", prog, m->id, r.note);
 			*unconverged = 1;
 		}
-		if (human) {
-			fprintf(fp, "%-10s %-32s ", m->id, m->title);
-			print_num(fp, r.value, 12, 4, 1);
-			fprintf(fp, " ");
-			print_num(fp, r.err, 10, 2, 0);
-			fprintf(fp, " %10ld%s\n", r.evals, r.status == METER_CONVERGED ?
-			    "" : r.status == METER_BUDGET ? "  (budget spent)" :
-			    "  (undefined)");
-			if (o->sides && has_sides(m)) {
-				fprintf(fp, "%-10s %-32s ", "", "  side toward the source");
-				print_num(fp, r.side[0], 12, 4, 1);
-				fprintf(fp, "\n%-10s %-32s ", "", "  side away from the source");
-				print_num(fp, r.side[1], 12, 4, 1);
-				fprintf(fp, "\n");
-			}
-		} else {
-			fprintf(fp, "%s\t%s\t", m->id, m->column);
-			print_num(fp, r.value, 0, 6, 1);
-			fprintf(fp, "\t");
-			print_num(fp, r.err, 0, 3, 0);
-			fprintf(fp, "\t%ld\t%s\t", r.evals, status_name(r.status));
-			if (m->kind == METER_HAZE_INDEX && fresnel_applied(b, o))
-				fprintf(fp, "-");    /* two angles, two factors */
-			else
-				fprintf(fp, "%.6g", fresnel_applied(b, o) ?
-				    num_fresnel_dielectric(m->geom.std_ior,
-				    cos(m->geom.theta * NUM_DEGREE)) : 1.0);
-			if (o->sides && has_sides(m)) {
-				fprintf(fp, "\t");
-				print_num(fp, r.side[0], 0, 6, 1);
-				fprintf(fp, "\t");
-				print_num(fp, r.side[1], 0, 6, 1);
-			}
-			else if (o->sides)
-				fprintf(fp, "\t-\t-");
-			fprintf(fp, "\n");
-		}
+		rc = report_row(fp, m, &r, b, o, human, &e);
 	}
 	meter_work_free(&w);
-	if (rc != ERR_OK)
-		return tool_fail(prog, &e);
-	return 0;
+	return rc != ERR_OK ? tool_fail(prog, &e) : 0;
 }
 
 typedef struct sweep {
@@ -211,18 +55,8 @@ typedef struct sweep {
 	int scale;              /* 0 model default, 1 linear, 2 log */
 } sweep;
 
-/* Whether the sweep of quantity which (as fit_quantity_find) is spaced
- * logarithmically. */
 static int
-sweep_is_log(const brdf_model *m, const sweep *sw, int which)
-{
-	if (sw->scale != 0)
-		return sw->scale == 2;
-	return which != FIT_SPEC && m->params[which].log_scale;
-}
-
-static int
-print_sweep(FILE *fp, const selection *sel, const brdf_inst *base,
+print_sweep(FILE *fp, const report_sel *sel, const brdf_inst *base,
 	const sweep *sw, const meter_opts *o, int *unconverged)
 {
 	meter_work w;
@@ -231,31 +65,13 @@ print_sweep(FILE *fp, const selection *sel, const brdf_inst *base,
 	int rc = 0, which, log_scale, i;
 
 	err_clear(&e);
-	if (fit_quantity_find(base->model, sw->param, &which, &e) != ERR_OK)
+	if (report_sweep_plan(base, sw->param, sw->lo, sw->hi, sw->scale,
+	    &which, &log_scale, &e) != ERR_OK ||
+	    report_sweep_header(fp, sw->param, sel, &e) != ERR_OK)
 		return tool_fail(prog, &e);
-	log_scale = sweep_is_log(base->model, sw, which);
-	if (log_scale && !(sw->lo > 0.0 && sw->hi > 0.0)) {
-		fprintf(stderr, "%s: a log sweep needs positive bounds "
-		    "(or -lin)\n", prog);
-		return 1;
-	}
-	{       /* refuse a bad parameter before any output */
-		brdf_inst probe = *base;
-
-		err_clear(&e);
-		if (fit_set(&probe, which, sw->lo, &e) != ERR_OK ||
-		    fit_set(&probe, which, sw->hi, &e) != ERR_OK)
-			return tool_fail(prog, &e);
-	}
-	fprintf(fp, "%s", sw->param);
-	for (i = 0; i < sel->n; i++)
-		fprintf(fp, "\t%s\t%s_err", sel->ins[i].column, sel->ins[i].column);
-	fprintf(fp, "\n");
 	meter_work_init(&w);
 	for (k = 0; k < sw->n && rc == 0; k++) {
-		double t = sw->n > 1 ? (double)k / (double)(sw->n - 1) : 0.0;
-		double v = log_scale ? sw->lo * pow(sw->hi / sw->lo, t) :
-		    sw->lo + (sw->hi - sw->lo) * t;
+		double v = report_sweep_value(sw->lo, sw->hi, sw->n, k, log_scale);
 		brdf_inst b = *base;
 
 		err_clear(&e);
@@ -274,46 +90,12 @@ print_sweep(FILE *fp, const selection *sel, const brdf_inst *base,
 				    sel->ins[i].id, sw->param, v, r.note);
 				*unconverged = 1;
 			}
-			fprintf(fp, "\t");
-			print_num(fp, r.value, 0, 6, 1);
-			fprintf(fp, "\t");
-			print_num(fp, r.err, 0, 3, 0);
+			report_sweep_cell(fp, &r);
 		}
 		fprintf(fp, "\n");
 	}
 	meter_work_free(&w);
-	if (rc != ERR_OK) {
-		return tool_fail(prog, &e);
-	}
-	return 0;
-}
-
-static void
-print_material(FILE *fp, const brdf_inst *b, const mread_mat *mm,
-	const meter_opts *o)
-{
-	const brdf_model *m = b->model;
-	int k;
-
-	if (mm != NULL)
-		fprintf(fp, "material %s\n", mread_title(mm));
-	fprintf(fp, "model %s: %s\n", m->name, m->summary);
-	if (mm == NULL || m->lobe_ctx == NULL) {
-		fprintf(fp, "colour %g %g %g, specularity %g, %s", b->colour[0],
-		    b->colour[1], b->colour[2], b->spec, b->metal ? "metal" :
-		    "plastic");
-		for (k = 0; k < m->nparams; k++)
-			fprintf(fp, ", %s %g", m->params[k].name, b->p[k]);
-		fprintf(fp, "\n");
-	}
-	if (mm != NULL && mread_note(mm)[0] != '\0')
-		fprintf(fp, "note: %s\n", mread_note(mm));
-	fprintf(fp, "Fresnel scaling: %s\n", !o->fresnel_scale ? "off" :
-	    m->has_fresnel ? "off (the model has its own Fresnel term)" :
-	    "specular part times F(standard, meter angle)");
-	fprintf(fp, "luminance weights: %s\n\n", o->weighting == BRDF_WEIGHT_SRGB ?
-	    "sRGB (0.2126, 0.7152, 0.0722)" :
-	    "Radiance (0.265, 0.670, 0.065)");
+	return rc != ERR_OK ? tool_fail(prog, &e) : 0;
 }
 
 /* -sweep param lo hi n */
@@ -356,9 +138,9 @@ static int
 glossmeter_main(int argc, char **argv)
 {
 	tool_material tm, *cur = &tm;
-	geom_override go;
+	report_geom go;
 	meter_opts o;
-	selection sel;
+	report_sel sel;
 	sweep sw;
 	brdf_inst b;
 	mread_mat *mm = NULL;
@@ -367,7 +149,9 @@ glossmeter_main(int argc, char **argv)
 	const char *const weights[] = { "srgb", "radiance", NULL };
 	const int weight_values[] = { BRDF_WEIGHT_SRGB, BRDF_WEIGHT_RADIANCE };
 	char **ops;
-	int nops, human = 0, do_sweep = 0, list = 0, unconverged = 0, rc;
+	const meter_instrument *mi[REPORT_MAX_INSTR];
+	int nops, nmi = 0, human = 0, do_sweep = 0, list = 0, unconverged = 0,
+	    rc;
 	err_rec e;
 	tool_opt mat[TOOL_MATERIAL_OPTS + 1], opts[] = {
 		{ .name = "-i", .kind = TOOL_STRING, .dest = &ilist,
@@ -498,20 +282,27 @@ glossmeter_main(int argc, char **argv)
 		if ((rc = tool_material_make(&tm, &b, &e)) != ERR_OK)
 			return tool_fail(prog, &e);
 	}
-	if (any_override(&go) && ilist == NULL)
+	if (report_geom_any(&go) && ilist == NULL)
 		ilist = "custom";
-	if (select_instruments(ilist, &go, &sel) != 0) {
+	if ((ilist != NULL && tool_instruments("-i", ilist, 1, mi,
+	    REPORT_MAX_INSTR, &nmi, &e) != ERR_OK) ||
+	    report_select(ilist != NULL ? mi : NULL, nmi, &go, &sel, &e) !=
+	    ERR_OK) {
 		mread_free(mm);
-		return 1;
+		return tool_fail(prog, &e);
 	}
 	if (afile_open(&af, out, &e) != ERR_OK) {
 		mread_free(mm);
 		return tool_fail(prog, &e);
 	}
-	if (human)
-		print_material(af.fp, &b, mm, &o);
-	rc = do_sweep ? print_sweep(af.fp, &sel, &b, &sw, &o, &unconverged) :
-	    print_readings(af.fp, &sel, &b, mm, &o, human, &unconverged);
+	rc = human ? report_material(af.fp, &b, mm ? mread_title(mm) : NULL,
+	    mm ? mread_note(mm) : NULL, &o, &e) : ERR_OK;
+	if (rc != ERR_OK)
+		rc = tool_fail(prog, &e);
+	else if (do_sweep)
+		rc = print_sweep(af.fp, &sel, &b, &sw, &o, &unconverged);
+	else
+		rc = print_readings(af.fp, &sel, &b, mm, &o, human, &unconverged);
 	mread_free(mm);
 	if (rc == 0 && afile_commit(&af, &e) != ERR_OK)
 		rc = tool_fail(prog, &e);
