@@ -19,14 +19,6 @@ mread_opts_init(mread_opts *o)
 	o->weighting = BRDF_WEIGHT_SRGB;
 }
 
-static int
-ends_with(const char *s, const char *tail)
-{
-	size_t n = strlen(s), k = strlen(tail);
-
-	return n >= k && strcmp(s + n - k, tail) == 0;
-}
-
 int
 mread_load(const char *path, const char *name, const mread_opts *o,
 	mread_mat **out, err_rec *e)
@@ -42,8 +34,9 @@ mread_load(const char *path, const char *name, const mread_opts *o,
 	}
 	if ((m = calloc(1, sizeof *m)) == NULL)
 		return err_set(e, ERR_NOMEM, "out of memory");
-	(void)ends_with;
-	rc = mread_radiance(m, path, name, o, e);
+	rc = mread_format(m, path, name, e);
+	if (rc == 1)
+		rc = mread_radiance(m, path, name, o, e);
 	if (rc != ERR_OK) {
 		mread_free(m);
 		return rc;

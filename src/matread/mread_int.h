@@ -47,6 +47,11 @@ void mread_func_free(mread_func *f);
 int mread_func_vector(const scene_prim *d, const mread_opts *o,
 	double u[3], err_rec *e);
 
+/* Read the material of a glTF (.gltf), Mitsuba (.xml) or pbrt (.pbrt)
+ * file into m; 1 when path has none of those endings. */
+int mread_format(mread_mat *m, const char *path, const char *name,
+	err_rec *e);
+
 /* Read a Radiance scene file's material into m. */
 int mread_radiance(mread_mat *m, const char *path, const char *name,
 	const mread_opts *o, err_rec *e);

@@ -10,18 +10,22 @@
 #include "base/afile.h"
 #include "base/num.h"
 #include "base/parse.h"
+#include "export/export.h"
 #include "fit/fit.h"
 #include "matread/mread.h"
 #include "radout/radw.h"
 #include "tool.h"
 
 static const char *prog = "glossfit";
+/* the model unless -m names one (-format picks the renderer's) */
+static const char default_model[] = "ward-gmd";
 
 typedef struct options {
 	tool_material tm, like;
 	tool_material *cur;     /* what the material options set */
 	int have_like, list;
 	const char *like_file;  /* -like FILE: the reference read from it */
+	int format;             /* enum export_format of -o */
 	fit_request rq;         /* targets, quantities and ranges */
 	const char *match_list, *report_list;
 	fit_opts fo;
@@ -109,6 +113,10 @@ parse_args(int argc, char **argv, options *op)
 		{ .name = "-tol", .kind = TOOL_REAL, .nval = 1, .lo = 1e-6,
 		  .hi = 10.0, .dest = &op->fo.tol, .metavar = "tol",
 		  .help = "Tolerance of the fitted readings in their units." },
+		{ .name = "-format", .kind = TOOL_CHOICE, .dest = &op->format,
+		  .choices = export_format_names, .metavar =
+		  "radiance|gltf|mitsuba|pbrt", .help = "The renderer -o writes "
+		  "for, fitted with its own model (default radiance)." },
 		{ .name = "-F", .kind = TOOL_FLAG,
 		  .dest = &op->fo.meter.fresnel_scale, .help = "Fresnel scaling "
 		  "of the lobe at each meter angle (no -o with it)." },
@@ -206,6 +214,12 @@ material(FILE *fp, const run *r, err_rec *e)
 
 	if (cmd == NULL)
 		return err_set(e, ERR_NOMEM, "out of memory");
+	if (r->op->format != EXPORT_RADIANCE) {
+		rc = export_write_fit(fp, r->op->format, r->sum, &r->op->fo,
+		    r->op->name ? r->op->name : "material", cmd, e);
+		free(cmd);
+		return rc;
+	}
 	rc = radw_comment(fp, cmd, e);
 	free(cmd);
 	for (k = 0; rc == ERR_OK && k < r->sum->n; k++) {
@@ -298,7 +312,7 @@ glossfit_main(int argc, char **argv)
 	err_rec e;
 
 	memset(&op, 0, sizeof op);
-	tool_material_init(&op.tm, "ward-gmd");
+	tool_material_init(&op.tm, default_model);
 	fit_opts_init(&op.fo);
 	op.u[0] = 1.0;
 	rc = parse_args(argc, argv, &op);
@@ -313,7 +327,10 @@ glossfit_main(int argc, char **argv)
 		    "has: no -o with -F\n", prog);
 		return 1;
 	}
-	if (fit(&op, &sum, &e) != ERR_OK)
+	if ((op.format != EXPORT_RADIANCE && export_prepare(op.format,
+	    op.tm.model == default_model, &op.tm.model, &op.tm.metal,
+	    op.rq.nt + op.have_like, &op.rq.fit_list, &e) != ERR_OK) ||
+	    fit(&op, &sum, &e) != ERR_OK)
 		return tool_fail(prog, &e);
 	/* the material and the regions land together or not at all */
 	afile_batch_init(&outs);
