@@ -484,3 +484,84 @@ coat_conserve(flop_base *b, coat *c, coat_energy *en, err_rec *e)
 		}
 	return ERR_OK;
 }
+
+/* ---- the split for indirect light ------------------------------------------ */
+
+double
+coat_brightness(const double rgb[3])
+{
+	return 0.265 * rgb[0] + 0.670 * rgb[1] + 0.065 * rgb[2];
+}
+
+/* The BRDF without the mirror's delta: the base part and the glossy lobe. */
+static void
+split_total(const flop_base *b, const coat *c, vec3 l, vec3 v, double rho[3])
+{
+	if (c != NULL)
+		coat_eval(c, l, v, rho);
+	else
+		flop_base_eval(b, l, v, rho);
+}
+
+int
+coat_split(flop_base *b, coat *c, coat_split_info *out, err_rec *e)
+{
+	/* Gauss-Legendre, 8 points on [-1, 1] */
+	static const double gx[4] = { 0.1834346424956498, 0.5255324099163290,
+		0.7966664774136267, 0.9602898564975363 };
+	static const double gw[4] = { 0.3626837833783620, 0.3137066458778873,
+		0.2223810344533745, 0.1012285362903763 };
+	const flop_base *base = c != NULL ? &c->base : b;
+	double tmax = c != NULL ? COAT_SPLIT_THETA : 89.0, share = HUGE_VAL;
+	double abright;
+	int i, j, k, nt = (int)(tmax / COAT_SPLIT_STEP + 0.5);
+
+	memset(out, 0, sizeof *out);
+	out->theta = tmax;
+	/* A = int_0^(pi/2) a(theta) sin(2 theta) d theta, the cosine-weighted
+	 * mean; in theta, where a is smooth up to grazing (in cos^2 theta it
+	 * has a square-root end) */
+	for (i = 0; i < 8; i++) {
+		double t = 0.25 * NUM_PI * (1.0 + (i < 4 ? -gx[3 - i] : gx[i - 4]));
+		double w = 0.25 * NUM_PI * (i < 4 ? gw[3 - i] : gw[i - 4]) *
+			sin(2.0 * t), ss[3], rest;
+		int rc = coat_albedo(b, c, t / NUM_DEGREE, ss, &rest, e);
+
+		if (rc != ERR_OK)
+			return rc;
+		for (k = 0; k < 3; k++)
+			out->albedo[k] += w * ss[k];
+	}
+	abright = coat_brightness(out->albedo) / NUM_PI;
+	/* the remainder's brightness, bright(rho) - share bright(A) / pi,
+	 * stays above the floor at every sampled geometry */
+	for (i = 0; i <= nt && abright > 0.0; i++)
+		for (j = 0; j <= nt; j++) {
+			vec3 l = v3(-sin(i * tmax / nt * NUM_DEGREE), 0.0,
+				cos(i * tmax / nt * NUM_DEGREE));
+			double tv = j * tmax / nt * NUM_DEGREE;
+			int p;
+
+			for (p = 0; p <= 36; p++) {
+				double ph = p * 5.0 * NUM_DEGREE, rho[3];
+				vec3 v = v3(sin(tv) * cos(ph), sin(tv) * sin(ph), cos(tv));
+
+				split_total(base, c, l, v, rho);
+				share = fmin(share, (coat_brightness(rho) -
+					COAT_SPLIT_FLOOR) / abright);
+			}
+		}
+	share = fmin(1.0, fmax(0.0, COAT_SPLIT_SHARE * share));
+	if (!(abright > 0.0))
+		share = 0.0;
+	out->share = share;
+	for (k = 0; k < 3; k++) {
+		double d = share * out->albedo[k];
+
+		if (c != NULL)
+			c->base.diffuse[k] = d;
+		if (b != NULL)
+			b->diffuse[k] = d;
+	}
+	return ERR_OK;
+}

@@ -179,13 +179,56 @@ int coat_cal_args(const coat *c, double args[FLOP_CAL_MAXARGS]);
  * c is NULL (functions flop_r flop_g flop_b), else the coated paint
  * (functions coat_r coat_g coat_b, the mirror as coat_mirror in the three
  * reflection strings); 9 + flop_cal_args reals.  The front diffuse reals
- * are the base's diffuse[] (flop_base), which the functions subtract
- * (over pi) from the BRDF they return; the other six are 0.
+ * are the base's diffuse[] (flop_base; coat_split fills it), which the
+ * functions subtract (over pi) from the BRDF they return; the other six
+ * are 0.
  * Written by radw_brtdfunc (radout/radw.h: 12 significant digits);
  * ERR_INPUT for a name that is not one word, ERR_SYSTEM on a write error.
  */
 int coat_write_rad(FILE *fp, const char *name, const flop_base *b,
 	const coat *c, err_rec *e);
+
+/*
+ * Split the base coat for indirect light: Radiance's ambient calculation
+ * (-ab, -av) sees a BRTDfunc only through its front diffuse reals, so
+ * without them the base under a coat is black under indirect light.  The
+ * reals get d = share * A, A the bihemispherical albedo of the base part
+ * (rho_ss through the coat, or the base alone when c is NULL): the
+ * cosine-weighted mean over views of its directional-hemispherical
+ * albedo, which is what a Lambertian surface must reflect to look as
+ * bright under uniform light.  The functions return the rest, the BRDF
+ * minus d / pi, so direct light sees the same sum.
+ *
+ * share <= 1 because BRTDfunc (Radiance's m_brdf.c, and vtrace) applies a
+ * function value with negative channels as it is, but drops one whose
+ * brightness 0.265 r + 0.670 g + 0.065 b is at most 1e-6 and then shows
+ * d / pi alone: a remainder darker than that would make direct light
+ * wrong.  So share is the largest value (times COAT_SPLIT_SHARE, a margin
+ * for the angles between the sampled ones) at which the remainder's
+ * brightness stays above COAT_SPLIT_FLOOR for light and view at polar
+ * angles up to COAT_SPLIT_THETA (every COAT_SPLIT_STEP degrees and every
+ * 5 degrees of azimuth), capped at 1.  A constant cannot follow the
+ * coat's transmission T(n.l) T(n.v), which vanishes at grazing, so beyond
+ * that angle Radiance may show up to d / pi there instead of the BRDF; a
+ * metallic base limits share more, by its dark flop side.  The base alone
+ * is sampled to 89 degrees.  d goes to the base of c and to b; share and
+ * A into out.
+ */
+#define COAT_SPLIT_THETA 80.0
+#define COAT_SPLIT_STEP 2.5
+#define COAT_SPLIT_SHARE 0.99
+#define COAT_SPLIT_FLOOR 1e-5
+
+typedef struct coat_split_info {
+	double albedo[3];       /* A per channel */
+	double share;           /* d = share * A */
+	double theta;           /* the largest polar angle sampled */
+} coat_split_info;
+
+/* Brightness of an RGB triple as BRTDfunc weighs it. */
+double coat_brightness(const double rgb[3]);
+
+int coat_split(flop_base *b, coat *c, coat_split_info *out, err_rec *e);
 
 /*
  * Energy.  The directional-hemispherical reflectance (albedo) for light

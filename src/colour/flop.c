@@ -601,26 +601,3 @@ flop_cal_args(const flop_base *b, double args[FLOP_CAL_MAXARGS])
 		args[n++] = c->held[i] ? c->hold[i] : c->hi;
 	return n;
 }
-
-int
-flop_base_split(flop_base *b)
-{
-	double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, rho[3];
-	const flop_curve *c = &b->curve;
-	int i, k;
-
-	/* the aspect angle reaches every value in [0, 180]; beyond the fitted
-	 * range the ends are held, so the least value is the range's */
-	for (i = 0; i <= FLOP_BASE_SAMPLES + c->nfit; i++) {
-		double g = i <= FLOP_BASE_SAMPLES ?
-			c->lo + (c->hi - c->lo) * i / FLOP_BASE_SAMPLES :
-			c->fit[i - FLOP_BASE_SAMPLES - 1];
-
-		flop_base_at(b, g, rho);
-		for (k = 0; k < 3; k++)
-			lo[k] = fmin(lo[k], rho[k]);
-	}
-	for (k = 0; k < 3; k++)
-		b->diffuse[k] = FLOP_DIFFUSE_SHARE * NUM_PI * lo[k];
-	return ERR_OK;
-}

@@ -332,7 +332,7 @@ typedef struct flop_base {
 	double scale;           /* factor on rho (1 unless energy needs less) */
 	double diffuse[3];      /* BRTDfunc front diffuse reals: pi times the
 	                           Lambertian part of the written BRDF (0 from
-	                           flop_base_init) */
+	                           flop_base_init; coat_split, coat.h) */
 	double cmax_gamma;      /* angle of the largest channel value */
 	double clamped;         /* fraction of the range with a channel < 0 */
 	double rgb_min;         /* most negative channel (0 when in gamut) */
@@ -342,20 +342,6 @@ typedef struct flop_base {
 /* ERR_INPUT when the colour is black (C_max <= 0) over the whole range. */
 int flop_base_init(flop_base *b, const flop_curve *c, const lab_space *space,
 	enum flop_norm norm, err_rec *e);
-
-/*
- * Split the base coat for indirect light: diffuse[k] = FLOP_DIFFUSE_SHARE
- * pi min_g rho_k(g), the Lambertian part the BRTDfunc carries in its front
- * diffuse reals (Radiance's ambient calculation sees only those), the
- * functions returning the rest, which stays >= 0: BRTDfunc drops a
- * function value whose brightness is <= 1e-6 (m_brdf.c), so a negative
- * rest would leave the diffuse part alone.  The share below 1 keeps the
- * rest clear of 0 between the sampled angles.  Only for the base alone: a
- * clear coat's transmission vanishes toward grazing, so no constant part
- * stays below it (coat_write_rad writes the coat's diffuse reals 0).
- */
-#define FLOP_DIFFUSE_SHARE 0.999
-int flop_base_split(flop_base *b);
 
 /* rho (1/sr) per channel at aspect angle gamma (degrees, >= 0), times
  * b->scale (1 from flop_base_init). */

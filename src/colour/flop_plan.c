@@ -294,8 +294,8 @@ flop_plan_fit(const flop_plan *p, const lab_space *sp, const flop_sample *s,
 	    p->ior, p->alpha, p->ss, s->illumination, e)) != ERR_OK) ||
 	    (p->energy && (rc = coat_conserve(&r->base, p->coat != FLOP_COAT_NONE
 	    ? &r->co : NULL, &r->energy, e)) != ERR_OK) ||
-	    (p->coat == FLOP_COAT_NONE && (rc = flop_base_split(&r->base))
-	    != ERR_OK)) {
+	    (rc = coat_split(&r->base, p->coat != FLOP_COAT_NONE ? &r->co : NULL,
+	    &r->split, e)) != ERR_OK) {
 		if (e->file[0] == '\0')
 			snprintf(e->file, sizeof e->file, "%s", s->file), e->line = s->line;
 		return rc;

@@ -155,6 +155,7 @@ typedef struct flop_result {
 	flop_base base;
 	coat co;                /* when the plan has a coat */
 	coat_energy energy;     /* when p->energy */
+	coat_split_info split;  /* the diffuse part for indirect light */
 } flop_result;
 
 /*

@@ -131,8 +131,10 @@ write_rad(FILE *fp, const flop_plan *p, const flop_result *r, int nr,
 		if (x->energy.scale < 1)
 			fprintf(fp, "; base scaled by %.4f: %.4f at %g deg before",
 				x->energy.scale, x->energy.max_before, x->energy.theta_before);
-		fprintf(fp, "\n# diffuse part (front diffuse reals) %.6g %.6g %.6g\n",
-			x->base.diffuse[0], x->base.diffuse[1], x->base.diffuse[2]);
+		fprintf(fp, "\n# diffuse part (front diffuse reals) %.6g %.6g %.6g: "
+			"%.4g of the base's albedo, direct light exact to %g deg\n",
+			x->base.diffuse[0], x->base.diffuse[1], x->base.diffuse[2],
+			x->split.share, x->split.theta);
 		fprintf(fp, "# needs %s on RAYPATH\n", COAT_CAL_FILE);
 		rc = coat_write_rad(fp, name, &x->base, p->coat != FLOP_COAT_NONE ?
 			&x->co : NULL, e);

@@ -248,6 +248,90 @@ fresnel_hemi(double n)
 	return 2.0 * s / (3.0 * m);
 }
 
+/*
+ * The split for indirect light: the diffuse reals are a share of the base
+ * part's bihemispherical albedo, integrated here by the test's own rule
+ * (adaptive cubature over views at 5 Gauss-Legendre incidences,
+ * weight sin 2 theta, green channel), so they have its chromaticity; the rest
+ * BRDF - d / pi keeps a brightness above the floor on a 1-degree grid of
+ * light and view up to the promised angle (BRTDfunc drops a darker one),
+ * and the share is the largest that does: 3% more crosses the floor.
+ */
+static void
+test_split(void **state)
+{
+	static const double gx[5] = { -0.9061798459386640, -0.5384693101056831,
+		0.0, 0.5384693101056831, 0.9061798459386640 };
+	static const double gw[5] = { 0.2369268850561891, 0.4786286704993665,
+		0.5688888888888889, 0.4786286704993665, 0.2369268850561891 };
+	static const int paints[] = { 0, 2, 12, 16 };
+	flop_set set;
+	err_rec e;
+	int pi, f;
+
+	(void)state;
+	err_clear(&e);
+	test_read_paints(&set);
+	for (pi = 0; pi < 4; pi++)
+		for (f = -1; f < 3; f++) {
+			flop_base b;
+			coat c, *cp = f >= 0 ? &c : NULL;
+			coat_split_info si;
+			double a = 0, lowest = HUGE_VAL, over = HUGE_VAL;
+			int i, j, p, k;
+
+			base_of(&set.s[paints[pi]], &b);
+			if (f >= 0)
+				assert_int_equal(coat_init(&c, &b, f == 1 ? COAT_GLOSSY :
+					COAT_MIRROR, 1.5, 0.1, (enum coat_ss)f, 45, &e), ERR_OK);
+			assert_int_equal(coat_split(&b, cp, &si, &e), ERR_OK);
+			assert_close(si.theta, f >= 0 ? COAT_SPLIT_THETA : 89, 0, 0);
+			assert_true(si.share > 0 && si.share <= 1);
+			for (k = 0; k < 3; k++) {
+				assert_close(b.diffuse[k], si.share * si.albedo[k], 1e-15, 0);
+				if (f >= 0)
+					assert_close(c.base.diffuse[k], b.diffuse[k], 0, 0);
+			}
+			/* the albedo, with a white base's green as a check of scale */
+			for (i = 0; i < 5; i++) {
+				double t = 0.25 * NUM_PI * (1 + gx[i]);
+				vec3 l = dir_polar(t / NUM_DEGREE, 180);
+				coat bare;
+
+				if (f < 0) {    /* the base alone: a coat of no effect */
+					assert_int_equal(coat_init(&bare, &b, COAT_MIRROR, 1.5, 0,
+						COAT_SS_SUM, 45, &e), ERR_OK);
+					bare.ior = 1.0;
+				}
+				a += 0.25 * NUM_PI * gw[i] * sin(2 * t) * albedo(f >= 0 ? &c
+					: &bare, l, 0, NULL, 0, NULL, 0);
+			}
+			assert_close(si.albedo[1], a, 0, 1e-3);
+			/* the rest on a grid of its own */
+			for (i = 0; i <= (int)si.theta; i++)
+				for (j = 0; j <= (int)si.theta; j++)
+					for (p = 0; p <= 180; p += 6) {
+						vec3 l = dir_polar(i, 180), v = dir_polar(j, p);
+						double rho[3], r[3], r2[3];
+
+						if (f >= 0)
+							coat_eval(&c, l, v, rho);
+						else
+							flop_base_eval(&b, l, v, rho);
+						for (k = 0; k < 3; k++) {
+							r[k] = rho[k] - b.diffuse[k] / NUM_PI;
+							r2[k] = rho[k] - 1.03 * b.diffuse[k] / NUM_PI;
+						}
+						lowest = fmin(lowest, coat_brightness(r));
+						over = fmin(over, coat_brightness(r2));
+					}
+			assert_true(lowest > COAT_SPLIT_FLOOR);
+			if (si.share < 1)
+				assert_true(over < COAT_SPLIT_FLOOR);
+		}
+	flop_set_free(&set);
+}
+
 static void
 test_energy_bare_white(void **state)
 {
@@ -429,6 +513,7 @@ main(void)
 		cmocka_unit_test(test_instrument_geometry),
 		cmocka_unit_test(test_reciprocity),
 		cmocka_unit_test(test_energy_bare_white),
+		cmocka_unit_test(test_split),
 		cmocka_unit_test(test_glossy_albedo),
 		cmocka_unit_test(test_meter_mirror_limit),
 		cmocka_unit_test(test_alpha_for_gloss),

@@ -219,7 +219,8 @@ test_written_material_matches_library(void **state)
 	lab_space sp;
 	err_rec e;
 	int pi, form, surf, ni, tv, pv, ti, k;
-	long checked = 0, mirrors = 0, split = 0;
+	long checked = 0, mirrors = 0, split = 0, negative = 0;
+	coat_split_info si;
 
 	(void)state;
 	err_clear(&e);
@@ -253,16 +254,16 @@ test_written_material_matches_library(void **state)
 				&c, &e), ERR_OK);
 		assert_int_equal(flop_base_init(&b, &c, &sp, FLOP_NORM_PEAK, &e),
 			ERR_OK);
-		if (form < 0) {     /* the base alone: its Lambertian part split off */
-			assert_int_equal(flop_base_split(&b), ERR_OK);
-			for (k = 0; k < 3; k++)
-				assert_true(b.diffuse[k] > 0);
-			split++;
-		}
 		if (form >= 0)
 			assert_int_equal(coat_init(&co, &b, (enum coat_surface)surf,
 				iors[ni], 0.03 + 0.1 * pi, (enum coat_ss)form,
 				s->illumination, &e), ERR_OK);
+		/* the Lambertian part split off, with a coat as without */
+		assert_int_equal(coat_split(&b, form >= 0 ? &co : NULL, &si, &e),
+			ERR_OK);
+		for (k = 0; k < 3; k++)
+			assert_true(b.diffuse[k] > 0);
+		split++;
 		mem = open_memstream(&text, &len);
 		assert_non_null(mem);
 		assert_int_equal(coat_write_rad(mem, "paint", &b,
@@ -295,7 +296,7 @@ test_written_material_matches_library(void **state)
 				for (ti = -20; ti < 90; ti += 7) {
 					vec3 l = dir_polar(ti, 170 + 1.7 * ti);
 					vec3 lw = to_world(l);
-					double rho[3], lv[4] = { lw.x, lw.y, lw.z, 1e-3 };
+					double rho[3], fn[3], lv[4] = { lw.x, lw.y, lw.z, 1e-3 };
 
 					if (form >= 0)
 						coat_eval(&co, l, v, rho);
@@ -306,19 +307,31 @@ test_written_material_matches_library(void **state)
 
 						if (cal_call(r.st, r.fn[k], lv, 4, &got, &e) != ERR_OK)
 							fail_msg("%s: %s", s->name, e.msg);
-						/* the function is the rest of the diffuse part,
-						 * above the horizon, and never negative (BRTDfunc
-						 * would drop it) */
-						assert_true(got >= 0);
+						/* the function is the rest of the diffuse part
+						 * above the horizon: the sum is the BRDF */
+						fn[k] = got;
 						if (l.z > 0)
 							got += m.real[k] / NUM_PI;
 						assert_close(got, rho[k], 1e-12, 1e-6);
 						checked++;
 					}
+					/* BRTDfunc applies the rest only where its
+					 * brightness exceeds 1e-6 (else it shows the
+					 * diffuse part alone): so it must, up to the
+					 * promised angle; channels may be negative */
+					if (l.z > 0 && ti <= si.theta && tv <= si.theta) {
+						if (!(coat_brightness(fn) > 1e-6))
+							fail_msg("%s form %d: rest %g at light %d view "
+								"%d/%d", s->name, form, coat_brightness(fn),
+								ti, tv, pv);
+						negative += fn[0] < 0 || fn[1] < 0 || fn[2] < 0;
+					}
 				}
 			}
 		rad_eval_close(&r);
 				}
+	print_message("written material: %ld values, %ld rests with a negative "
+		"channel applied as they are\n", checked, negative);
 	assert_true(checked > 100000);
 	assert_true(mirrors > 1000);
 	assert_true(split > 0);
@@ -454,6 +467,7 @@ test_written_energy(void **state)
 		flop_base b;
 		coat co;
 		coat_energy en;
+		coat_split_info si;
 		trad_prim m;
 		struct rad_eval r;
 		char *text = NULL;
@@ -471,8 +485,8 @@ test_written_energy(void **state)
 				s->illumination, &e), ERR_OK);
 		assert_int_equal(coat_conserve(&b, cf >= 0 ? &co : NULL, &en, &e),
 			ERR_OK);
-		if (cf < 0)
-			assert_int_equal(flop_base_split(&b), ERR_OK);
+		assert_int_equal(coat_split(&b, cf >= 0 ? &co : NULL, &si, &e),
+			ERR_OK);
 		mem = open_memstream(&text, &len);
 		assert_non_null(mem);
 		assert_int_equal(coat_write_rad(mem, "paint", &b, cf >= 0 ? &co : NULL,
