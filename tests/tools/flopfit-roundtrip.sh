@@ -8,7 +8,8 @@
 # perfect diffuser (plastic, white, no specularity) under the same source,
 # the sRGB-to-XYZ matrix and CIEDE2000 (Sharma, Wu and Dalal 2005) are
 # computed below, and the CIEDE2000 code is checked on their published
-# pairs first.
+# pairs first.  Also: under indirect light alone a coated paint shows the
+# diffuse reals of its material (not black).
 #
 # usage (make check): sh tests/tools/flopfit-roundtrip.sh with the tools on
 # PATH and TOP the root.  ROUNDTRIP_REPORT=1 also prints the figures of
@@ -150,6 +151,21 @@ set -- $(worst mirror)
 [ "$3" -eq 85 ] || fail "mirror: $3 angles compared (want 17 samples x 5)"
 near "$1" 0 0.5 "mirror coat, -n white: largest CIEDE2000 over every angle"
 awk '$3 > 0.5 { print "  " $0 }' rt-mirror.txt
+
+# under indirect light alone (-av, no source, the mirror ray escaping) the
+# coated paint shows its front diffuse reals, not black
+flopfit -C mirror -s gold-metallic-paint -M paint -o gold.rad "$paints" 2>/dev/null ||
+	fail "flopfit gold"
+d=$(awk '$1 ~ /^[0-9]+$/ && $2 ~ /^[0-9.eE+-]+$/ && NF >= 4 && !done { print $2, $3, $4; done = 1 }' gold.rad)
+echo "paint polygon panel 0 0 12 -1 -1 0 1 -1 0 1 1 0 -1 1 0" > panel.rad
+echo "0 0 1 0 0 -1" | RAYPATH=".:$TOP/cal" vtrace -rays -ab 0 -av 1 1 1 gold.rad \
+	panel.rad > amb.txt 2>&1 || fail "vtrace -av: $(cat amb.txt)"
+set -- $d $(cat amb.txt)
+awk -v r="$1" 'BEGIN { exit !(r > 0.005) }' || fail "gold under a coat: diffuse $d"
+for k in 1 2 3; do
+	eval "want=\${$k} got=\${$((k + 3))}"
+	near "$got" "$want" 1e-6 "gold under a coat, -av 1 1 1: channel $k"
+done
 
 # and the base alone, fitted the same way, is as exact
 roundtrip bare -n white
