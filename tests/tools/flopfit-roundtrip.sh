@@ -110,7 +110,7 @@ roundtrip() {
 	: > "rt-$tag.txt"; : > "rt-$tag.neg"
 	awk -F, '!/^#/ && $1 != "sample" { print $1 }' "$paints" | sort -u |
 	while read -r s; do
-		flopfit "$@" -s "$s" -M paint -o "p-$tag.rad" "$paints" 2> fit.err ||
+		flopfit "$@" -select "$s" -M paint -o "p-$tag.rad" "$paints" 2> fit.err ||
 			{ fail "$tag: flopfit -s $s"; cat fit.err; continue; }
 		awk -F, -v s="$s" '$1 == s { print $2, $3, $4, $5, $6 }' "$paints" \
 			> readings.txt
@@ -146,7 +146,7 @@ worst() {
 }
 
 # the promise: the defaults with -n white and a mirror coat
-roundtrip mirror -n white -C mirror
+roundtrip mirror -norm white -C mirror
 set -- $(worst mirror)
 [ "$3" -eq 85 ] || fail "mirror: $3 angles compared (want 17 samples x 5)"
 near "$1" 0 0.5 "mirror coat, -n white: largest CIEDE2000 over every angle"
@@ -154,7 +154,7 @@ awk '$3 > 0.5 { print "  " $0 }' rt-mirror.txt
 
 # under indirect light alone (-av, no source, the mirror ray escaping) the
 # coated paint shows its front diffuse reals, not black
-flopfit -C mirror -s gold-metallic-paint -M paint -o gold.rad "$paints" 2>/dev/null ||
+flopfit -C mirror -select gold-metallic-paint -M paint -o gold.rad "$paints" 2>/dev/null ||
 	fail "flopfit gold"
 d=$(awk '$1 ~ /^[0-9]+$/ && $2 ~ /^[0-9.eE+-]+$/ && NF >= 4 && !done { print $2, $3, $4; done = 1 }' gold.rad)
 echo "paint polygon panel 0 0 12 -1 -1 0 1 -1 0 1 1 0 -1 1 0" > panel.rad
@@ -168,23 +168,23 @@ for k in 1 2 3; do
 done
 
 # and the base alone, fitted the same way, is as exact
-roundtrip bare -n white
+roundtrip bare -norm white
 set -- $(worst bare)
 near "$1" 0 0.5 "no coat, -n white: largest CIEDE2000"
 
 # the test can fail: the readings attenuated by the coat once more (-t
 # sum) miss them by more
-roundtrip sum -n white -C mirror -t sum
+roundtrip sum -norm white -C mirror -base sum
 set -- $(worst sum)
 awk -v m="$1" 'BEGIN { exit !(m > 0.5) }' ||
 	fail "-t sum reproduces the readings within 0.5 ($1): the test is blind"
 
 if [ "${ROUNDTRIP_REPORT:-0}" = 1 ]; then
-	roundtrip g60 -n white -g20 60
-	roundtrip through-bare -n white -C mirror -t bare
-	roundtrip peak -n peak -C mirror
-	roundtrip quad -n white -C mirror -f quad
-	roundtrip lngamma -n white -C mirror -f lngamma -a 15,45,110
+	roundtrip g60 -norm white -g20 60
+	roundtrip through-bare -norm white -C mirror -base bare
+	roundtrip peak -norm peak -C mirror
+	roundtrip quad -norm white -C mirror -interp quad
+	roundtrip lngamma -norm white -C mirror -interp lngamma -angles 15,45,110
 	for t in mirror bare sum g60 through-bare peak quad lngamma; do
 		echo "$t: largest mean n = $(worst $t)"
 	done
