@@ -247,8 +247,10 @@ flop_plan_resolve_white(flop_plan *p, const flop_set *set,
 		return err_set_at(e, ERR_INPUT, set->white_file, set->white_line,
 			"the column headers' white %s is not known (known: %s)",
 			set->white, lab_white_names());
-	p->white = set->white;
-	*how = FLOP_WHITE_HEADERS;
+	/* "(D65)" names no observer: the canonical name says which is used */
+	*how = strchr(set->white, '/') != NULL ? FLOP_WHITE_HEADERS :
+		FLOP_WHITE_HEADERS_NO_OBSERVER;
+	p->white = lab_white_canonical(set->white);
 	return ERR_OK;
 }
 

@@ -136,7 +136,7 @@ int flop_plan_select(const flop_plan *p, flop_set *set);
  * the header, when it is not a known white), else the default.
  */
 enum flop_white_from { FLOP_WHITE_PLAN, FLOP_WHITE_HEADERS,
-	FLOP_WHITE_CONTRADICTED };
+	FLOP_WHITE_HEADERS_NO_OBSERVER, FLOP_WHITE_CONTRADICTED };
 int flop_plan_resolve_white(flop_plan *p, const flop_set *set,
 	enum flop_white_from *how, err_rec *e);
 

@@ -9,10 +9,11 @@
 
 /* One consistent set of chromaticities: every white and matrix below is
  * derived from these. */
-static const struct {
+struct white {
 	const char *name;
 	double x, y;
-} whites[] = {
+};
+static const struct white whites[] = {
 	{ "d65/2", 0.31270, 0.32900 },
 	{ "d65/10", 0.31382, 0.33100 },
 	{ "d50/2", 0.34567, 0.35850 },
@@ -41,8 +42,10 @@ lab_white_from_xy(double x, double y, double xyz[3])
 	xyz[2] = (1.0 - x - y) / y;
 }
 
-int
-lab_white_lookup(const char *name, double xyz[3], err_rec *e)
+/* An illuminant named alone means its 2 degree observer, as CIE 15 uses
+ * the illuminant's name for the 1931 observer. */
+static const struct white *
+lab_white_find(const char *name)
 {
 	size_t i;
 
@@ -51,12 +54,29 @@ lab_white_lookup(const char *name, double xyz[3], err_rec *e)
 	else if (strcasecmp(name, "d50") == 0)
 		name = "d50/2";
 	for (i = 0; i < sizeof whites / sizeof whites[0]; i++)
-		if (strcasecmp(name, whites[i].name) == 0) {
-			lab_white_from_xy(whites[i].x, whites[i].y, xyz);
-			return ERR_OK;
-		}
-	return err_set(e, ERR_INPUT, "unknown white '%s' (known: %s)", name,
-		lab_white_names());
+		if (strcasecmp(name, whites[i].name) == 0)
+			return &whites[i];
+	return NULL;
+}
+
+int
+lab_white_lookup(const char *name, double xyz[3], err_rec *e)
+{
+	const struct white *w = lab_white_find(name);
+
+	if (w == NULL)
+		return err_set(e, ERR_INPUT, "unknown white '%s' (known: %s)",
+			name, lab_white_names());
+	lab_white_from_xy(w->x, w->y, xyz);
+	return ERR_OK;
+}
+
+const char *
+lab_white_canonical(const char *name)
+{
+	const struct white *w = lab_white_find(name);
+
+	return w != NULL ? w->name : NULL;
 }
 
 const char *

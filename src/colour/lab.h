@@ -63,6 +63,9 @@ void lab_white_from_xy(double x, double y, double xyz[3]);
  * does not matter, "d65" alone means "d65/2").  ERR_INPUT for others. */
 int lab_white_lookup(const char *name, double xyz[3], err_rec *e);
 
+/* The table's name of a white ("d65" gives "d65/2"), or NULL if unknown. */
+const char *lab_white_canonical(const char *name);
+
 /* The names lab_white_lookup accepts, comma-separated, for usage text. */
 const char *lab_white_names(void);
 

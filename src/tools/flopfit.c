@@ -223,7 +223,12 @@ choose_white(flop_plan *p, const flop_set *set)
 	else if (how == FLOP_WHITE_HEADERS)
 		fprintf(stderr, "%s: %s:%ld: CIELAB white %s, from the column "
 			"headers (-white overrides)\n", prog, set->white_file,
-			set->white_line, set->white);
+			set->white_line, p->white);
+	else if (how == FLOP_WHITE_HEADERS_NO_OBSERVER)
+		fprintf(stderr, "%s: %s:%ld: CIELAB white %s: the column headers "
+			"name %s and no observer, taken as 2 degrees (-white "
+			"overrides)\n", prog, set->white_file, set->white_line,
+			p->white, set->white);
 	return 0;
 }
 

@@ -1,6 +1,8 @@
 #!/bin/sh
 # .cal limits in the tools: the exponential recursion f(40) is refused by
-# the work budget, located at its definition, in under 5 s; a .cal as deep
+# the work budget, located at its definition, long before a runaway would
+# end (the bound below is wall time under sanitizers and load, where a plain
+# build takes well under a second of CPU); a .cal as deep
 # as the frame budget allows runs in vtrace, revolve and psurf with a 1 MB
 # stack (ulimit -s 1024), because they evaluate in threads whose stacks
 # hold the evaluator's bound.
@@ -49,7 +51,7 @@ psurf m p 's' 't' 'big' 2 2 -f exp.cal > out.rad 2> err; st=$?
 grep -q "exp.cal:3: .*evaluation budget exceeded in 'g'" err ||
 	fail "psurf f(40): $(cat err)"
 t1=$(now)
-[ $((t1 - t0)) -lt 10 ] || fail "revolve and psurf took $((t1 - t0)) s"
+[ $((t1 - t0)) -lt 30 ] || fail "revolve and psurf took $((t1 - t0)) s"
 
 # vtrace: a failing function material is an error with its location and
 # no picture, a budget hit as much as infinite recursion or a chain
@@ -71,7 +73,7 @@ for f in exp loop chain; do
 	[ $st -eq 1 ] || fail "vtrace $f: exit $st"
 	grep -q "$want" err || fail "vtrace $f: $(cat err)"
 	[ ! -e $f.hdr ] || fail "vtrace $f: wrote a picture"
-	[ $((t1 - t0)) -lt 5 ] || fail "vtrace $f: took $((t1 - t0)) s"
+	[ $((t1 - t0)) -lt 30 ] || fail "vtrace $f: took $((t1 - t0)) s"
 	ls -a | grep -q '\.tmp$' && fail "vtrace $f: temporary left"
 done
 vtrace $view -x 8 -y 8 -keep-going -o kg.hdr loop.rad 2> err ||

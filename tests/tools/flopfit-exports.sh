@@ -111,6 +111,15 @@ flopfit "$tmp/a10.csv" >"$tmp/out" 2>"$tmp/err"
 	"$tmp/err" || fail "unknown white: $(cat "$tmp/err")"
 flopfit -white d65/10 "$tmp/a10.csv" >/dev/null 2>&1 || fail "unknown white with -w"
 
+printf 'Name,Geometry,L* (D65),a* (D65),b* (D65)\np,45as15,60,2,3\np,45as45,40,2,3\np,45as110,30,2,3\n' \
+	>"$tmp/d65.csv"
+flopfit -o "$tmp/d65.rad" "$tmp/d65.csv" >/dev/null 2>"$tmp/err" || fail "(D65): $(cat "$tmp/err")"
+grep -q "d65.csv:1: CIELAB white d65/2: the column headers name d65 and no observer, taken as 2 degrees" \
+	"$tmp/err" || fail "(D65) without observer not said: $(cat "$tmp/err")"
+grep -q "d65/2 white" "$tmp/d65.rad" || fail "(D65): the material's white"
+flopfit -white d65/2 "$tmp/d65.csv" >/dev/null 2>"$tmp/err"
+grep -q "warning" "$tmp/err" && fail "-white d65/2 agreeing with (D65) warned"
+
 # ---- materials of a panel at two illuminations -------------------------------
 rm -f "$tmp/one.rad"
 flopfit -select gold-metallic-paint -M gold -o "$tmp/one.rad" "$ex/ma-t12-long.csv" \

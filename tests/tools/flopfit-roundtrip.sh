@@ -111,7 +111,7 @@ roundtrip() {
 	awk -F, '!/^#/ && $1 != "sample" { print $1 }' "$paints" | sort -u |
 	while read -r s; do
 		flopfit "$@" -select "$s" -M paint -o "p-$tag.rad" "$paints" 2> fit.err ||
-			{ fail "$tag: flopfit -s $s"; cat fit.err; continue; }
+			{ fail "$tag: flopfit -select $s"; cat fit.err; continue; }
 		awk -F, -v s="$s" '$1 == s { print $2, $3, $4, $5, $6 }' "$paints" \
 			> readings.txt
 		# one render for each illumination angle, of all its readings
@@ -145,11 +145,11 @@ worst() {
 		END { printf "%.4f %.4f %d\n", m, n ? s / n : 0, n }' "rt-$1.txt"
 }
 
-# the promise: the defaults with -n white and a mirror coat
+# the promise: the defaults with -norm white and a mirror coat
 roundtrip mirror -norm white -C mirror
 set -- $(worst mirror)
 [ "$3" -eq 85 ] || fail "mirror: $3 angles compared (want 17 samples x 5)"
-near "$1" 0 0.5 "mirror coat, -n white: largest CIEDE2000 over every angle"
+near "$1" 0 0.5 "mirror coat, -norm white: largest CIEDE2000 over every angle"
 awk '$3 > 0.5 { print "  " $0 }' rt-mirror.txt
 
 # under indirect light alone (-av, no source, the mirror ray escaping) the
@@ -170,14 +170,14 @@ done
 # and the base alone, fitted the same way, is as exact
 roundtrip bare -norm white
 set -- $(worst bare)
-near "$1" 0 0.5 "no coat, -n white: largest CIEDE2000"
+near "$1" 0 0.5 "no coat, -norm white: largest CIEDE2000"
 
 # the test can fail: the readings attenuated by the coat once more (-t
 # sum) miss them by more
 roundtrip sum -norm white -C mirror -base sum
 set -- $(worst sum)
 awk -v m="$1" 'BEGIN { exit !(m > 0.5) }' ||
-	fail "-t sum reproduces the readings within 0.5 ($1): the test is blind"
+	fail "-base sum reproduces the readings within 0.5 ($1): the test is blind"
 
 if [ "${ROUNDTRIP_REPORT:-0}" = 1 ]; then
 	roundtrip g60 -norm white -g20 60

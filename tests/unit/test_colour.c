@@ -144,6 +144,18 @@ test_whites(void **state)
 	err_clear(&e);
 	assert_int_equal(lab_white_lookup("d75/2", (double[3]){ 0 }, &e), ERR_INPUT);
 	assert_non_null(strstr(e.msg, "'d75/2'"));
+	/* an illuminant alone is its 2 degree observer, by name and by value */
+	assert_string_equal(lab_white_canonical("D65"), "d65/2");
+	assert_string_equal(lab_white_canonical("d50"), "d50/2");
+	assert_string_equal(lab_white_canonical("D65/10"), "d65/10");
+	assert_null(lab_white_canonical("d75"));
+	{
+		double a[3], b[3];
+
+		assert_int_equal(lab_white_lookup("d65", a, &e), ERR_OK);
+		assert_int_equal(lab_white_lookup("d65/2", b, &e), ERR_OK);
+		assert_memory_equal(a, b, sizeof a);
+	}
 }
 
 /* Bradford D65 -> D50 as published by B. Lindbloom (computed with the
