@@ -13,31 +13,7 @@
 
 #include "render/render_int.h"
 #include "scene/scene.h"
-
-typedef struct fixture {
-	scene s;
-	render_ctx *c;
-} fixture;
-
-static void
-setup(fixture *f, const char *text, const render_opts *o)
-{
-	err_rec e;
-
-	scene_init(&f->s);
-	if (scene_read_text(&f->s, text, strlen(text), "t.rad", NULL, &e) !=
-	    ERR_OK)
-		fail_msg("scene: %s:%ld: %s", e.file, e.line, e.msg);
-	if (render_new(&f->c, &f->s, o, &e) != ERR_OK)
-		fail_msg("render_new: %s:%ld: %s", e.file, e.line, e.msg);
-}
-
-static void
-teardown(fixture *f)
-{
-	render_free(f->c);
-	scene_free(&f->s);
-}
+#include "testutil_render.h"
 
 /* Sky radiance 2, a wall of height 1 along the y axis (x = 0), a grey
  * floor of reflectance .5: at distance d from the wall the floor sees
@@ -82,7 +58,7 @@ test_record_gradients(void **state)
 		"void glow skyglow 0 0 4 2 2 2 0\n"
 		"skyglow source sky 0 0 4 0 0 1 180\n";
 	render_opts o;
-	fixture f;
+	trender f;
 	rt_thread t;
 	rt_amb_rec r;
 	double d, beta = 60 * NUM_DEGREE, mean = 0, gpos = 0, grot = 0;
@@ -92,7 +68,7 @@ test_record_gradients(void **state)
 	render_opts_default(&o);
 	o.ab = 1;
 	o.ar = 0;
-	setup(&f, wall_scene, &o);
+	trender_setup(&f, wall_scene, &o);
 	for (i = 0; i < n; i++) {
 		d = 1;
 		thread_init(&t, f.c, (unsigned long)i);
@@ -109,12 +85,12 @@ test_record_gradients(void **state)
 	}
 	assert_close(mean, wall_mean(1), 0, 0.003);
 	assert_close(gpos, wall_slope(1), 0, 0.1);
-	teardown(&f);
+	trender_teardown(&f);
 
 	/* a surface tilted by beta above a black ground sees the sky
 	 * fraction (1 + cos beta) / 2: turning it about y changes that by
 	 * -sin(beta) / 2 a radian */
-	setup(&f, ground, &o);
+	trender_setup(&f, ground, &o);
 	for (i = 0; i < n; i++) {
 		thread_init(&t, f.c, (unsigned long)i);
 		assert_int_equal(rt_amb_record(&t, v3(0, 0, 1e-3),
@@ -124,7 +100,7 @@ test_record_gradients(void **state)
 		assert_close(r.grot[2].x, 0, 0.03, 0);
 	}
 	assert_close(grot, -2 * sin(beta) / 2, 0, 0.05);
-	teardown(&f);
+	trender_teardown(&f);
 }
 
 /* The floor's radiance along a line away from the wall, ray by ray, with
@@ -140,7 +116,7 @@ static void
 test_cache_wall(void **state)
 {
 	render_opts o;
-	fixture f;
+	trender f;
 	render_stats st;
 	double rms[2] = { 0, 0 }, emax[2] = { 0, 0 };
 	unsigned long long rays[2];
@@ -153,7 +129,7 @@ test_cache_wall(void **state)
 		o.ad = 1024;
 		o.aa = pass == 0 ? 0 : 0.1;
 		o.ar = 0;       /* the scene is 2e4 wide: no radius floor */
-		setup(&f, wall_scene, &o);
+		trender_setup(&f, wall_scene, &o);
 		for (i = 0; i < n; i++) {
 			double x = 0.05 + 3.0 * i / n, y = 0.37 * (i % 7), rgb[3], rel;
 			err_rec e;
@@ -172,7 +148,7 @@ test_cache_wall(void **state)
 			assert_true(st.amb_records > 0);
 			assert_int_equal(st.amb_records + st.amb_reused, n);
 		}
-		teardown(&f);
+		trender_teardown(&f);
 	}
 	print_message("wall: relative error rms %.4f max %.4f without the "
 		"cache (%llu rays), rms %.4f max %.4f with -aa .1 (%llu rays)\n",
@@ -234,7 +210,7 @@ test_threads(void **state)
 {
 	render_opts o;
 	render_view v;
-	fixture f[3];
+	trender f[3];
 	float *img[3];
 	err_rec e;
 	int w = 56, h = 40, i;
@@ -251,7 +227,7 @@ test_threads(void **state)
 		o.ar = 0;
 		o.samples = 2;
 		o.threads = i + 1;
-		setup(&f[i], wall_scene, &o);
+		trender_setup(&f[i], wall_scene, &o);
 		img[i] = malloc(3 * sizeof *img[i] * (size_t)(w * h));
 		assert_non_null(img[i]);
 		assert_int_equal(render_image(f[i].c, &v, w, h, img[i], NULL, NULL,
@@ -266,7 +242,7 @@ test_threads(void **state)
 	}
 	for (i = 0; i < 3; i++) {
 		free(img[i]);
-		teardown(&f[i]);
+		trender_teardown(&f[i]);
 	}
 }
 

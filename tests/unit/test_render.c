@@ -14,41 +14,11 @@
 
 #include "render/render_int.h"
 #include "scene/scene.h"
-
-typedef struct fixture {
-	scene s;
-	render_ctx *c;
-} fixture;
-
-/* Read text and set up the renderer; fails the test on any error. */
-static void
-setup(fixture *f, const char *text, const render_opts *o)
-{
-	render_opts def;
-	err_rec e;
-
-	if (o == NULL) {
-		render_opts_default(&def);
-		o = &def;
-	}
-	scene_init(&f->s);
-	if (scene_read_text(&f->s, text, strlen(text), "t.rad", NULL, &e) !=
-	    ERR_OK)
-		fail_msg("scene: %s:%ld: %s", e.file, e.line, e.msg);
-	if (render_new(&f->c, &f->s, o, &e) != ERR_OK)
-		fail_msg("render_new: %s:%ld: %s", e.file, e.line, e.msg);
-}
-
-static void
-teardown(fixture *f)
-{
-	render_free(f->c);
-	scene_free(&f->s);
-}
+#include "testutil_render.h"
 
 /* Mean of n rays with different seeds. */
 static void
-trace_mean(fixture *f, vec3 org, vec3 dir, int n, double rgb[3])
+trace_mean(trender *f, vec3 org, vec3 dir, int n, double rgb[3])
 {
 	int i, k;
 
@@ -82,7 +52,7 @@ test_lambert_distant(void **state)
 		double omega = 2 * NUM_PI * (1 - cos(half)), L = 1000, rgb[3];
 		double rho[3] = { 0.6, 0.5, 0.4 };
 		char text[1024];
-		fixture f;
+		trender f;
 		render_stats st;
 		int k;
 
@@ -90,7 +60,7 @@ test_lambert_distant(void **state)
 			"void light sun 0 0 3 %g %g %g\n"
 			"sun source s 0 0 4 %.17g 0 %.17g 0.5\n", floor_src,
 			L, L, L, sin(th), cos(th));
-		setup(&f, text, NULL);
+		trender_setup(&f, text, NULL);
 		trace_mean(&f, v3(1, 2, 5), v3(-0.1, 0.2, -1), 1, rgb);
 		for (k = 0; k < 3; k++)
 			assert_close(rgb[k], rho[k] / NUM_PI * L * omega * cos(th),
@@ -98,7 +68,7 @@ test_lambert_distant(void **state)
 		/* the floor is the only possible occluder and is planar */
 		render_get_stats(f.c, &st);
 		assert_true(st.shadow == 0 && st.shadow_skipped == 1);
-		teardown(&f);
+		trender_teardown(&f);
 	}
 }
 
@@ -107,12 +77,12 @@ test_lambert_distant(void **state)
 static void
 test_shadow(void **state)
 {
-	fixture f;
+	trender f;
 	render_stats st;
 	double rgb[3];
 
 	(void)state;
-	setup(&f, "void plastic grey 0 0 5 0.6 0.5 0.4 0 0\n"
+	trender_setup(&f, "void plastic grey 0 0 5 0.6 0.5 0.4 0 0\n"
 		"grey polygon floor 0 0 12 -10 -10 0 10 -10 0 10 10 0 -10 10 0\n"
 		"void light sun 0 0 3 1000 1000 1000\n"
 		"sun source s 0 0 4 0 0 1 0.5\n"
@@ -124,7 +94,7 @@ test_shadow(void **state)
 	assert_close(rgb[0], 0, 0, 0);
 	render_get_stats(f.c, &st);
 	assert_true(st.shadow >= 2);
-	teardown(&f);
+	trender_teardown(&f);
 }
 
 /* A sphere of radius R at distance D on the normal of a point gives
@@ -142,7 +112,7 @@ test_sphere_light(void **state)
 		double E = NUM_PI * L * R * R / (D * D) * cos(th), rgb[3];
 		render_opts o;
 		char text[1024];
-		fixture f;
+		trender f;
 
 		render_opts_default(&o);
 		o.light_samples = 256;
@@ -150,12 +120,12 @@ test_sphere_light(void **state)
 			"void light bulb 0 0 3 %g %g %g\n"
 			"bulb sphere lamp 0 0 4 %.17g 0 %.17g %g\n", floor_src,
 			L, L, L, D * sin(th), D * cos(th), R);
-		setup(&f, text, &o);
+		trender_setup(&f, text, &o);
 		/* look at the origin from the side away from the lamp */
 		trace_mean(&f, v3(-1, -1, 1), v3(1, 1, -1), 16, rgb);
 		assert_close(rgb[0], 0.6 / NUM_PI * E, 0, 2e-3);
 		assert_close(rgb[2], 0.4 / NUM_PI * E, 0, 2e-3);
-		teardown(&f);
+		trender_teardown(&f);
 	}
 }
 
@@ -194,7 +164,7 @@ test_plastic_highlight(void **state)
 		double a2 = cases[i].rough * cases[i].rough, rgb[3], fs;
 		vec3 l = v3(0, -0.6, 0.8), org, dir, p, n, v;
 		char text[1024];
-		fixture f;
+		trender f;
 		int k;
 
 		if (cases[i].flat) {
@@ -219,7 +189,7 @@ test_plastic_highlight(void **state)
 			"void light sun 0 0 3 %g %g %g\n"
 			"sun source s 0 0 4 0 -0.6 0.8 1\n", cases[i].type,
 			C[0], C[1], C[2], s, cases[i].rough, L, L, L);
-		setup(&f, text, NULL);
+		trender_setup(&f, text, NULL);
 		trace_mean(&f, org, dir, 1, rgb);
 		for (k = 0; k < 3; k++) {
 			double S = strcmp(cases[i].type, "metal") == 0 ? C[k] * s : s;
@@ -228,7 +198,7 @@ test_plastic_highlight(void **state)
 
 			assert_close(rgb[k], want, 0, 1e-9);
 		}
-		teardown(&f);
+		trender_teardown(&f);
 	}
 }
 
@@ -262,7 +232,7 @@ test_smooth_fresnel(void **state)
 		vec3 dir = v3(0, 0.5, -1), org = v3(0, -0.5, 1);
 		double cv = 1 / v3_len(dir), rgb[3], sv = s, fl = 0;
 		char text[1024];
-		fixture f;
+		trender f;
 		int k;
 
 		if (s >= 0.017999) {
@@ -275,7 +245,7 @@ test_smooth_fresnel(void **state)
 			"void light sun 0 0 3 %g %g %g\n"
 			"sun source s 0 0 4 %.17g 0 %.17g 0.5\n", cases[i].type,
 			C[0], C[1], C[2], s, L, L, L, sl, cl);
-		setup(&f, text, NULL);
+		trender_setup(&f, text, NULL);
 		trace_mean(&f, org, dir, 1, rgb);
 		for (k = 0; k < 3; k++) {
 			double want = L * omega * cl * C[k] * (1 - sv) * (1 - fl) /
@@ -285,7 +255,7 @@ test_smooth_fresnel(void **state)
 		}
 		if (i == 0)
 			assert_close(rgb[0], 8.717948e-4, 0, 1e-6);
-		teardown(&f);
+		trender_teardown(&f);
 	}
 }
 
@@ -342,7 +312,7 @@ test_aniso(void **state)
 		double au2 = au * au, av2 = av * av, rgb[3], f;
 		vec3 p, n, dir, v, u = v3(cases[i].ux, cases[i].uy, 0);
 		char text[1024];
-		fixture f_;
+		trender f_;
 		int k, metal = strcmp(cases[i].type, "metal2") == 0;
 
 		if (cases[i].ball) {
@@ -368,7 +338,7 @@ test_aniso(void **state)
 			"void light sun 0 0 3 %g %g %g\n"
 			"sun source s 0 0 4 0 -0.6 0.8 1\n", cases[i].type,
 			cases[i].orient, C[0], C[1], C[2], s, au, av, L, L, L);
-		setup(&f_, text, NULL);
+		trender_setup(&f_, text, NULL);
 		trace_mean(&f_, v3_sub(p, v3_scale(dir, 4)), dir, 1, rgb);
 		for (k = 0; k < 3; k++) {
 			double S = metal ? C[k] * s : s;
@@ -382,7 +352,7 @@ test_aniso(void **state)
 			first = rgb[0];
 		if (i == 2)
 			assert_true(fabs(rgb[0] - first) > 0.05 * first);
-		teardown(&f_);
+		trender_teardown(&f_);
 	}
 }
 
@@ -435,11 +405,11 @@ test_aniso_errors(void **state)
 static void
 test_mirror(void **state)
 {
-	fixture f;
+	trender f;
 	double rgb[3];
 
 	(void)state;
-	setup(&f, "void mirror m 0 0 3 0.5 0.6 0.7\n"
+	trender_setup(&f, "void mirror m 0 0 3 0.5 0.6 0.7\n"
 		"m polygon glass 0 0 12 -1 5 -1 1 5 -1 1 5 1 -1 5 1\n"
 		"void light bulb 0 0 3 1 2 3\n"
 		"bulb sphere lamp 0 0 4 0 -5 0 1\n", NULL);
@@ -450,7 +420,7 @@ test_mirror(void **state)
 	assert_close(rgb[2], 0.7 * 3, 0, 1e-15);
 	trace_mean(&f, v3(0, 10, 0), v3(0, -1, 0), 1, rgb);
 	assert_close(rgb[0] + rgb[1] + rgb[2], 0, 0, 0);
-	teardown(&f);
+	trender_teardown(&f);
 }
 
 /* Under a uniform glow sky of radiance Ls a Lambertian floor with one
@@ -461,14 +431,14 @@ static void
 test_sky_and_ambient(void **state)
 {
 	render_opts o;
-	fixture f;
+	trender f;
 	double rgb[3], rgb0[3];
 
 	(void)state;
 	render_opts_default(&o);
 	o.ab = 1;
 	o.ad = 16;
-	setup(&f, "void plastic grey 0 0 5 0.6 0.5 0.4 0 0\n"
+	trender_setup(&f, "void plastic grey 0 0 5 0.6 0.5 0.4 0 0\n"
 		"grey polygon floor 0 0 12 -10 -10 0 10 -10 0 10 10 0 -10 10 0\n"
 		"void glow skyglow 0 0 4 2 3 4 0\n"
 		"skyglow source sky 0 0 4 0 0 1 180\n", &o);
@@ -478,21 +448,21 @@ test_sky_and_ambient(void **state)
 	/* the sky itself is seen by an eye ray */
 	trace_mean(&f, v3(0, 0, 1), v3(0, 0, 1), 1, rgb);
 	assert_close(rgb[1], 3, 0, 0);
-	teardown(&f);
+	trender_teardown(&f);
 
-	setup(&f, "void plastic grey 0 0 5 0.6 0.5 0.4 0 0\n"
+	trender_setup(&f, "void plastic grey 0 0 5 0.6 0.5 0.4 0 0\n"
 		"grey polygon floor 0 0 12 -10 -10 0 10 -10 0 10 10 0 -10 10 0\n"
 		"void light sun 0 0 3 1e6 1e6 1e6\n"
 		"sun source s 0 0 4 0 0 1 30\n", &o);
 	trace_mean(&f, v3(0, 0, 1), v3(0.1, 0.2, -1), 1, rgb);
-	teardown(&f);
+	trender_teardown(&f);
 	o.ab = 0;
-	setup(&f, "void plastic grey 0 0 5 0.6 0.5 0.4 0 0\n"
+	trender_setup(&f, "void plastic grey 0 0 5 0.6 0.5 0.4 0 0\n"
 		"grey polygon floor 0 0 12 -10 -10 0 10 -10 0 10 10 0 -10 10 0\n"
 		"void light sun 0 0 3 1e6 1e6 1e6\n"
 		"sun source s 0 0 4 0 0 1 30\n", &o);
 	trace_mean(&f, v3(0, 0, 1), v3(0.1, 0.2, -1), 1, rgb0);
-	teardown(&f);
+	trender_teardown(&f);
 	/* the 30 degree sun is sampled over its cone: same seeds, same
 	 * direct samples only if ambient rays used no random numbers, so
 	 * compare statistically */
@@ -579,12 +549,12 @@ test_geometry(void **state)
 		"m cylinder c 0 0 7  10 0 0  10 0 4  1\n"
 		"m ring r 0 0 8  20 0 0  0 0 1  1 2\n"
 		"m cone k 0 0 8  30 0 0  30 0 2  1 0\n";
-	fixture f;
+	trender f;
 	double t;
 	const rt_prim *p;
 
 	(void)state;
-	setup(&f, text, NULL);
+	trender_setup(&f, text, NULL);
 	p = &f.c->prims[0];
 	/* inside the L, in its notch, and in the bounding box only */
 	assert_true(rt_prim_intersect(p, f.c->pv, v3(0.5, 1.5, 1), v3(0, 0, -1),
@@ -651,7 +621,7 @@ test_geometry(void **state)
 			}
 		}
 	}
-	teardown(&f);
+	trender_teardown(&f);
 }
 
 static int
@@ -682,7 +652,7 @@ test_bvh_many(void **state)
 	for (scene_k = 0; scene_k < 2; scene_k++) {
 		size_t cap = 64 * 1024, len = 0;
 		char *text = malloc(cap);
-		fixture f;
+		trender f;
 		int i, j;
 
 		assert_non_null(text);
@@ -710,7 +680,7 @@ test_bvh_many(void **state)
 			}
 			assert_true(len + 200 < cap);
 		}
-		setup(&f, text, NULL);
+		trender_setup(&f, text, NULL);
 		/* the row is peeled one sphere a level until the heuristic
 		 * gives way to the median (48 levels), and stays within the
 		 * traversal stack */
@@ -749,7 +719,7 @@ test_bvh_many(void **state)
 					o, d, 0, best * (1 - 1e-9), -1, -1));
 			}
 		}
-		teardown(&f);
+		trender_teardown(&f);
 		free(text);
 	}
 }
@@ -768,7 +738,7 @@ test_thread_independence(void **state)
 	render_opts o;
 	render_view v;
 	float *a, *b;
-	fixture f1, f3;
+	trender f1, f3;
 	err_rec e;
 	int w = 24, h = 16;
 
@@ -778,9 +748,9 @@ test_thread_independence(void **state)
 	o.ab = 1;
 	o.ad = 4;
 	o.threads = 1;
-	setup(&f1, text, &o);
+	trender_setup(&f1, text, &o);
 	o.threads = 3;
-	setup(&f3, text, &o);
+	trender_setup(&f3, text, &o);
 	render_view_default(&v);
 	v.vp = v3(0, -6, 2);
 	a = malloc(3 * sizeof *a * (size_t)(w * h));
@@ -792,8 +762,8 @@ test_thread_independence(void **state)
 	assert_true(a[3 * (w * h / 2 + w / 2)] > 0);
 	free(a);
 	free(b);
-	teardown(&f1);
-	teardown(&f3);
+	trender_teardown(&f1);
+	trender_teardown(&f3);
 }
 
 
@@ -850,7 +820,7 @@ func_pixel(const char *mat, vec3 dir, double rgb[3], render_stats *st)
 {
 	render_opts o;
 	char text[2048];
-	fixture f;
+	trender f;
 
 	render_opts_default(&o);
 	o.raypath = cal_dir;
@@ -858,10 +828,10 @@ func_pixel(const char *mat, vec3 dir, double rgb[3], render_stats *st)
 		"mat polygon floor 0 0 12 -10 -10 0 10 -10 0 10 10 0 -10 10 0\n"
 		"void light sun 0 0 3 1000 1000 1000\n"
 		"sun source s 0 0 4 0 -0.6 0.8 1\n", mat);
-	setup(&f, text, &o);
+	trender_setup(&f, text, &o);
 	trace_mean(&f, v3_sub(v3(0.3, 0.4, 0), v3_scale(dir, 3)), dir, 1, rgb);
 	render_get_stats(f.c, st);
-	teardown(&f);
+	trender_teardown(&f);
 }
 
 /* radiance.md section 3: L omega cos [C (1 - s)/pi + s f] (plasfunc),
@@ -938,7 +908,7 @@ test_brtdfunc(void **state)
 	vec3 dir = v3(0.1, -0.5, -0.8);
 	render_stats st;
 	render_opts o;
-	fixture f;
+	trender f;
 
 	(void)state;
 	write_cal();
@@ -971,7 +941,7 @@ test_brtdfunc(void **state)
 	/* a BRTDfunc mirror shows a light in its rrefl.. colour */
 	render_opts_default(&o);
 	o.raypath = cal_dir;
-	setup(&f, "void BRTDfunc m 10 .5 .25 .125 0 0 0 0 0 0 . 0 "
+	trender_setup(&f, "void BRTDfunc m 10 .5 .25 .125 0 0 0 0 0 0 . 0 "
 		"9 0 0 0 0 0 0 0 0 0\n"
 		"m polygon glass 0 0 12 -1 5 -1 1 5 -1 1 5 1 -1 5 1\n"
 		"void light bulb 0 0 3 1 2 4\n"
@@ -980,10 +950,10 @@ test_brtdfunc(void **state)
 	assert_close(rgb[0], 0.5, 0, 1e-15);
 	assert_close(rgb[1], 0.5, 0, 1e-15);
 	assert_close(rgb[2], 0.5, 0, 1e-15);
-	teardown(&f);
+	trender_teardown(&f);
 
 	/* a half-transmitting sheet above a Lambertian floor halves its light */
-	setup(&f, "void plastic grey 0 0 5 0.6 0.5 0.4 0 0\n"
+	trender_setup(&f, "void plastic grey 0 0 5 0.6 0.5 0.4 0 0\n"
 		"grey polygon floor 0 0 12 -10 -10 0 10 -10 0 10 10 0 -10 10 0\n"
 		"void BRTDfunc sheet 10 0 0 0 .5 .5 .5 0 0 0 . 0 "
 		"9 0 0 0 0 0 0 0 0 0\n"
@@ -993,7 +963,7 @@ test_brtdfunc(void **state)
 	trace_mean(&f, v3(8, 0, 1), v3(-1, 0, -0.125), 1, rgb);
 	assert_close(rgb[0], 0.5 * 0.6 / NUM_PI * L * 2 * NUM_PI *
 		(1 - cos(0.25 * NUM_DEGREE)), 0, 1e-12);
-	teardown(&f);
+	trender_teardown(&f);
 	remove_cal();
 }
 
@@ -1080,7 +1050,7 @@ test_texfunc(void **state)
 		double a2 = 0.05 * 0.05 + (bent ? 0 : omega / (4 * NUM_PI));
 		double rgb[3], newdot, fs;
 		char text[2048];
-		fixture f;
+		trender f;
 		int k;
 
 		v3_normalize(&n);
@@ -1094,7 +1064,7 @@ test_texfunc(void **state)
 			"mat polygon floor 0 0 12 -10 -10 0 10 -10 0 10 10 0 -10 10 0\n"
 			"void light sun 0 0 3 %g %g %g\n"
 			"sun source s 0 0 4 0 -0.6 0.8 1\n", cases[i].mods, L, L, L);
-		setup(&f, text, NULL);
+		trender_setup(&f, text, NULL);
 		trace_mean(&f, v3_sub(p, v3_scale(dir, 4)), dir, 1, rgb);
 		for (k = 0; k < 3; k++) {
 			double want = L * omega * fmax(v3_dot(l, n), 0) *
@@ -1102,7 +1072,7 @@ test_texfunc(void **state)
 
 			assert_close(rgb[k], want, 1e-12, 1e-9);
 		}
-		teardown(&f);
+		trender_teardown(&f);
 	}
 }
 
@@ -1136,7 +1106,7 @@ test_texture_no_widening(void **state)
 		vec3 n = v3(cases[i].px, 0, 1), v, dir;
 		double a2 = 0.02 * 0.02, rgb[3], want, other;
 		char text[2048];
-		fixture f;
+		trender f;
 
 		v3_normalize(&n);
 		/* the eye in the mirror direction of l about n */
@@ -1153,11 +1123,11 @@ test_texture_no_widening(void **state)
 			"mat polygon floor 0 0 12 -10 -10 0 10 -10 0 10 10 0 -10 10 0\n"
 			"void light sun 0 0 3 %g %g %g\n"
 			"sun source s 0 0 4 0 -0.6 0.8 5\n", cases[i].mods, L, L, L);
-		setup(&f, text, NULL);
+		trender_setup(&f, text, NULL);
 		trace_mean(&f, v3_sub(p, v3_scale(dir, 4)), dir, 1, rgb);
 		assert_close(rgb[0], want, 0, 1e-9);
 		assert_close(rgb[2], want, 0, 1e-9);
-		teardown(&f);
+		trender_teardown(&f);
 	}
 }
 
@@ -1178,11 +1148,11 @@ test_texfunc_shared(void **state)
 	static const double pert[2][2] = { { 0.2, -0.1 }, { -0.3, 0.25 } };
 	double half = 1.0 / 2 * NUM_DEGREE, omega = 2 * NUM_PI * (1 - cos(half));
 	vec3 l = v3(0, -0.6, 0.8), dir = v3(0, 0, -1);
-	fixture f;
+	trender f;
 	int rep, side;
 
 	(void)state;
-	setup(&f, text, NULL);
+	trender_setup(&f, text, NULL);
 	for (rep = 0; rep < 2; rep++)
 		for (side = 0; side < 2; side++) {
 			vec3 p = v3(side ? 0.3 : -0.3, 0.4, 0);
@@ -1194,7 +1164,7 @@ test_texfunc_shared(void **state)
 			assert_close(rgb[0], 5000 * omega * v3_dot(l, n) * 0.7 /
 				NUM_PI, 1e-12, 1e-9);
 		}
-	teardown(&f);
+	trender_teardown(&f);
 }
 
 /*
@@ -1235,7 +1205,7 @@ test_func_error_stops(void **state)
 	v.vu = v3(0, 1, 0);
 	for (k = 0; k < 2; k++)
 		for (keep = 0; keep < 2; keep++) {
-			fixture f;
+			trender f;
 			int rc;
 
 			render_opts_default(&o);
@@ -1248,7 +1218,7 @@ test_func_error_stops(void **state)
 				"-10 10 0\n"
 				"void light sun 0 0 3 1000 1000 1000\n"
 				"sun source s 0 0 4 0 -0.6 0.8 1\n", fns[k]);
-			setup(&f, text, &o);
+			trender_setup(&f, text, &o);
 			err_clear(&e);
 			rc = render_image(f.c, &v, 4, 4, rgb, NULL, NULL, &e);
 			render_get_stats(f.c, &st);
@@ -1266,7 +1236,7 @@ test_func_error_stops(void **state)
 				assert_non_null(render_func_error(f.c));
 				assert_int_equal(render_func_error(f.c)->line, lines[k]);
 			}
-			teardown(&f);
+			trender_teardown(&f);
 		}
 	unlink(path);
 	remove_cal();
@@ -1329,11 +1299,11 @@ test_texfunc_errors(void **state)
 static void
 test_plan(void **state)
 {
-	fixture f;
+	trender f;
 	int i, n, found = 0;
 
 	(void)state;
-	setup(&f, "void plastic grey 0 0 5 0.6 0.5 0.4 0 0.1\n"
+	trender_setup(&f, "void plastic grey 0 0 5 0.6 0.5 0.4 0 0.1\n"
 		"grey sphere ball 0 0 4 0 0 0 1\n"
 		"void light sun 0 0 3 1 1 1\n"
 		"sun source s 0 0 4 0 0 1 0.5\n", NULL);
@@ -1347,7 +1317,7 @@ test_plan(void **state)
 		found |= strstr(l, "off from 'ball'") ? 8 : 0;
 	}
 	assert_int_equal(found, 15);
-	teardown(&f);
+	trender_teardown(&f);
 }
 
 /* Without the analysis every skipped shadow ray is traced, and it finds
@@ -1373,17 +1343,17 @@ test_simulate_all(void **state)
 	v.vp = v3(0, -5, 0.5);
 	for (k = 0; k < 2; k++) {
 		render_opts o;
-		fixture f;
+		trender f;
 		err_rec e;
 
 		render_opts_default(&o);
 		o.samples = 4;
 		o.simulate_all = k;
-		setup(&f, text, &o);
+		trender_setup(&f, text, &o);
 		assert_int_equal(render_image(f.c, &v, 24, 16, pic[k], NULL, NULL,
 			&e), ERR_OK);
 		render_get_stats(f.c, &st[k]);
-		teardown(&f);
+		trender_teardown(&f);
 	}
 	assert_memory_equal(pic[0], pic[1], sizeof pic[0]);
 	assert_true(st[0].shadow_skipped > 0);

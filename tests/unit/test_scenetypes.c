@@ -21,43 +21,10 @@
 #include "image/img.h"
 #include "render/render_int.h"
 #include "scene/scene.h"
-
-typedef struct fixture {
-	scene s;
-	render_ctx *c;
-} fixture;
+#include "testutil_render.h"
 
 static void
-setup_opts(fixture *f, const char *text, const render_opts *o)
-{
-	err_rec e;
-
-	scene_init(&f->s);
-	if (scene_read_text(&f->s, text, strlen(text), "t.rad", NULL, &e) !=
-	    ERR_OK)
-		fail_msg("scene: %s:%ld: %s", e.file, e.line, e.msg);
-	if (render_new(&f->c, &f->s, o, &e) != ERR_OK)
-		fail_msg("render_new: %s:%ld: %s", e.file, e.line, e.msg);
-}
-
-static void
-setup(fixture *f, const char *text)
-{
-	render_opts o;
-
-	render_opts_default(&o);
-	setup_opts(f, text, &o);
-}
-
-static void
-teardown(fixture *f)
-{
-	render_free(f->c);
-	scene_free(&f->s);
-}
-
-static void
-ray(fixture *f, vec3 org, vec3 dir, unsigned long seed, double rgb[3])
+ray(trender *f, vec3 org, vec3 dir, unsigned long seed, double rgb[3])
 {
 	err_rec e;
 
@@ -132,13 +99,13 @@ test_glass_sheet(void **state)
 	(void)state;
 	for (g = 0; g < 2; g++) {
 		char text[1024];
-		fixture f;
+		trender f;
 
 		snprintf(text, sizeof text, "%s"
 			"void glass pane 0 0 %s\n"
 			"pane polygon p 0 0 12 -5 -5 0 5 -5 0 5 5 0 -5 5 0\n",
 			glass_room, glasses[g].args);
-		setup(&f, text);
+		trender_setup(&f, text, NULL);
 		for (i = 0; i < sizeof deg / sizeof deg[0]; i++) {
 			double th = deg[i] * NUM_DEGREE, rgb[3], T, R;
 			vec3 d = v3(sin(th), 0, -cos(th)), o = v3(-sin(th), 0, cos(th));
@@ -156,7 +123,7 @@ test_glass_sheet(void **state)
 				assert_close(rgb[k], R + 2 * T, 1e-12, 1e-9);
 			}
 		}
-		teardown(&f);
+		trender_teardown(&f);
 	}
 }
 
@@ -173,7 +140,7 @@ test_glass_documented_transmittance(void **state)
 		double tn = (sqrt(.8402528435 + .0072522239 * Tn[i] * Tn[i]) -
 			.9166530661) / .0036261119 / Tn[i], rgb[3];
 		char text[1024];
-		fixture f;
+		trender f;
 
 		snprintf(text, sizeof text, "%s"
 			"void glass pane 0 0 3 %.10g %.10g %.10g\n"
@@ -181,12 +148,12 @@ test_glass_documented_transmittance(void **state)
 			"void glow back 0 0 4 1 1 1 0\n"
 			"back polygon below 0 0 12 -50 -50 -1 50 -50 -1 50 50 -1 "
 			"-50 50 -1\n", tn, tn, tn);
-		setup(&f, text);
+		trender_setup(&f, text, NULL);
 		ray(&f, v3(0, 0, 1), v3(0, 0, -1), 0, rgb);
 		assert_close(rgb[0], Tn[i], 0, 2e-6);   /* its 10 digits */
 		if (i == 0)
 			assert_close(tn, 0.96, 0.002, 0);
-		teardown(&f);
+		trender_teardown(&f);
 	}
 }
 
@@ -199,7 +166,7 @@ test_glass_shadow(void **state)
 	double th = 40 * NUM_DEGREE, half = 0.25 * NUM_DEGREE;
 	double omega = 2 * NUM_PI * (1 - cos(half)), E, T, R, T2, rgb[3];
 	char text[1024];
-	fixture f;
+	trender f;
 	vec3 l = v3(sin(th), 0, cos(th));
 
 	(void)state;
@@ -215,7 +182,7 @@ test_glass_shadow(void **state)
 		"ball sphere b 0 0 4 5 0 1 .5\n"
 		"void glass black 0 0 3 0 0 0\n"
 		"black polygon q 0 0 12 -1 5 1 1 5 1 1 7 1 -1 7 1\n", l.x, l.z);
-	setup(&f, text);
+	trender_setup(&f, text, NULL);
 	/* under the pane (the eye below it too) */
 	ray(&f, v3(-tan(th), 0, 0.5), v3(0, 0, -1), 0, rgb);
 	sheet(1.52, .9, cos(th), &T, &R);
@@ -231,7 +198,7 @@ test_glass_shadow(void **state)
 	/* in the open */
 	ray(&f, v3(-3, -4, 3), v3(0, 0, -1), 0, rgb);
 	assert_close(rgb[0], 0.5 / NUM_PI * E, 0, 1e-12);
-	teardown(&f);
+	trender_teardown(&f);
 }
 
 static void
@@ -273,26 +240,26 @@ test_trans_smooth(void **state)
 		double th = deg[i] * NUM_DEGREE, c = cos(th), rgb[3];
 		double sp = s + fresnel_estimate(c) * (1 - s);
 		char text[1024];
-		fixture f;
+		trender f;
 		int k;
 
 		snprintf(text, sizeof text, "%s"
 			"void trans tr 0 0 7 .7 .6 .5 %g 0 %g %g\n"
 			"tr polygon p 0 0 12 -5 -5 0 5 -5 0 5 5 0 -5 5 0\n",
 			glass_room, s, tr, ts);
-		setup(&f, text);
+		trender_setup(&f, text, NULL);
 		ray(&f, v3(-sin(th), 0, c), v3(sin(th), 0, -c), 0, rgb);
 		for (k = 0; k < 3; k++)
 			assert_close(rgb[k], C[k] * tr * (1 - sp) * ts + 2 * sp, 0,
 				1e-9);
-		teardown(&f);
+		trender_teardown(&f);
 	}
 	{
 		double thl = 30 * NUM_DEGREE, half = 0.25 * NUM_DEGREE, rgb[3];
 		double omega = 2 * NUM_PI * (1 - cos(half)), E, sp, cl = cos(thl);
 		double cv = 1 / sqrt(1 + 0.01 + 0.04);
 		char text[1024];
-		fixture f;
+		trender f;
 		int k;
 
 		snprintf(text, sizeof text,
@@ -301,14 +268,14 @@ test_trans_smooth(void **state)
 			"void trans tr 0 0 7 .7 .6 .5 %g 0 %g %g\n"
 			"tr polygon p 0 0 12 -5 -5 0 5 -5 0 5 5 0 -5 5 0\n",
 			sin(thl), -cl, s, tr, ts);
-		setup(&f, text);
+		trender_setup(&f, text, NULL);
 		E = 1000 * omega * cl;
 		sp = s + fresnel_estimate(cv) * (1 - s);
 		ray(&f, v3(0, 0, 1), v3(0.1, 0.2, -1), 0, rgb);
 		for (k = 0; k < 3; k++)
 			assert_close(rgb[k], C[k] * tr * (1 - sp) * (1 - ts) *
 				(1 - fresnel_estimate(cl)) * E / NUM_PI, 0, 1e-9);
-		teardown(&f);
+		trender_teardown(&f);
 	}
 }
 
@@ -329,7 +296,7 @@ test_trans_rough(void **state)
 	double rgb[3];
 	char text[1024];
 	render_opts o;
-	fixture f;
+	trender f;
 	vec3 l = v3(0.3, -0.2, -0.9);
 	int k;
 
@@ -341,7 +308,7 @@ test_trans_rough(void **state)
 		"void trans tr 0 0 7 .7 .6 .5 %g %g %g %g\n"
 		"tr polygon p 0 0 12 -5 -5 0 5 -5 0 5 5 0 -5 5 0\n",
 		l.x, l.y, l.z, s, a, tr, ts);
-	setup(&f, text);
+	trender_setup(&f, text, NULL);
 	/* looking down toward the light below: the lobe's peak and the
 	 * diffuse transmission */
 	ray(&f, v3_scale(l, -2), l, 0, rgb);
@@ -355,7 +322,7 @@ test_trans_rough(void **state)
 	for (k = 0; k < 3; k++)
 		assert_close(rgb[k], C[k] * (1 - s - tr * (1 - s)) * 1000 * omega *
 			-l.z / NUM_PI, 0, 1e-6);
-	teardown(&f);
+	trender_teardown(&f);
 
 	render_opts_default(&o);
 	o.st = 0;
@@ -365,7 +332,7 @@ test_trans_rough(void **state)
 		"void glow back 0 0 4 1 1 1 0\n"
 		"back polygon below 0 0 12 -500 -500 -1 500 -500 -1 500 500 -1 "
 		"-500 500 -1\n", s, a, tr, ts);
-	setup_opts(&f, text, &o);
+	trender_setup(&f, text, &o);
 	for (k = 0; k < 20; k++) {
 		render_stats st;
 
@@ -375,7 +342,7 @@ test_trans_rough(void **state)
 		/* one transmitted and one reflected sample a ray */
 		assert_int_equal(st.glossy, 2 * (unsigned long long)k + 2);
 	}
-	teardown(&f);
+	trender_teardown(&f);
 }
 
 /* Shadow rays pass only a smooth trans, times C tspec; a rough one
@@ -386,7 +353,7 @@ test_trans_shadow(void **state)
 	double half = 0.25 * NUM_DEGREE, omega = 2 * NUM_PI * (1 - cos(half));
 	double E = 1000 * omega, rgb[3], s = .01, tr = .5, ts = .8;
 	char text[1024];
-	fixture f;
+	trender f;
 
 	(void)state;
 	snprintf(text, sizeof text,
@@ -399,13 +366,13 @@ test_trans_shadow(void **state)
 		"void trans rough 0 0 7 .8 .8 .8 %g .05 %g %g\n"
 		"rough polygon q 0 0 12 -1 5 1 1 5 1 1 7 1 -1 7 1\n", s, tr, ts,
 		s, tr, ts);
-	setup(&f, text);
+	trender_setup(&f, text, NULL);
 	ray(&f, v3(0.1, 0, 0.5), v3(0, 0.01, -1), 0, rgb);
 	/* spec .01 is below the Fresnel threshold: no estimate */
 	assert_close(rgb[0], 0.5 / NUM_PI * E * .8 * tr * (1 - s) * ts, 0, 1e-9);
 	ray(&f, v3(0.1, 6, 0.5), v3(0, 0.01, -1), 0, rgb);
 	assert_close(rgb[0], 0, 1e-15, 0);
-	teardown(&f);
+	trender_teardown(&f);
 }
 
 /* ---- patterns ------------------------------------------------------------- */
@@ -426,7 +393,7 @@ test_colorfunc(void **state)
 		{ 0.5, 0.5 }, { 1.5, 0.5 }, { 2.5, 3.5 }, { -1.2, -2.3 },
 	};
 	char text[2048];
-	fixture f;
+	trender f;
 	size_t i;
 
 	(void)state;
@@ -439,7 +406,7 @@ test_colorfunc(void **state)
 		"checker plastic floorm 0 0 5 .6 .5 .4 0 0\n"
 		"floorm polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n",
 		lx, cos(th));
-	setup(&f, text);
+	trender_setup(&f, text, NULL);
 	E = 1000 * (.4 + 2 * lx) * omega * cos(th);
 	for (i = 0; i < sizeof pts / sizeof pts[0]; i++) {
 		double x = pts[i].x / 2, y = pts[i].y / 2;
@@ -451,7 +418,7 @@ test_colorfunc(void **state)
 		assert_close(rgb[1], .5 * pg * E / NUM_PI, 0, 1e-12);
 		assert_close(rgb[2], .4 * E / NUM_PI, 0, 1e-12);
 	}
-	teardown(&f);
+	trender_teardown(&f);
 }
 
 /*
@@ -465,17 +432,17 @@ test_brightfunc(void **state)
 {
 	double rgb[3], T, R;
 	char text[2048];
-	fixture f;
+	trender f;
 	int k;
 
 	(void)state;
-	setup(&f,
+	trender_setup(&f,
 		"void brightfunc skyfunc 2 .3+.7*Dz*Dz . 0 0\n"
 		"skyfunc glow skyg 0 0 4 .5 .6 .9 0\n"
 		"skyg source sky 0 0 4 0 0 1 180\n"
 		"void brightfunc panel 2 1+Px*Px . 0 0\n"
 		"panel light lamp 0 0 3 10 20 30\n"
-		"lamp polygon p 0 0 12 -1 -1 5 -1 1 5 1 1 5 1 -1 5\n");
+		"lamp polygon p 0 0 12 -1 -1 5 -1 1 5 1 1 5 1 -1 5\n", NULL);
 	for (k = 0; k < 3; k++) {
 		vec3 d = v3(0.3 * k, -0.2, 1);
 		double col[3] = { .5, .6, .9 };
@@ -487,7 +454,7 @@ test_brightfunc(void **state)
 	ray(&f, v3(0.5, 0, 0), v3(0, 0, 1), 0, rgb);
 	assert_close(rgb[0], 10 * 1.25, 0, 1e-12);
 	assert_close(rgb[2], 30 * 1.25, 0, 1e-12);
-	teardown(&f);
+	trender_teardown(&f);
 
 	snprintf(text, sizeof text, "%s"
 		"void colorfunc tint 4 .5 1 Px . 0 0\n"
@@ -497,13 +464,13 @@ test_brightfunc(void **state)
 		"back polygon below 0 0 12 -50 -50 -1 50 -50 -1 50 50 -1 -50 50 -1\n"
 		"void glow top 0 0 4 2 2 2 0\n"
 		"top polygon above 0 0 12 -50 -50 3 -50 50 3 50 50 3 50 -50 3\n");
-	setup(&f, text);
+	trender_setup(&f, text, NULL);
 	ray(&f, v3(0.25, 0, 1), v3(0, 0, -1), 0, rgb);
 	sheet(1.52, .9, 1, &T, &R);
 	assert_close(rgb[0], .5 * T + 2 * R, 0, 1e-12);
 	assert_close(rgb[1], T + 2 * R, 0, 1e-12);
 	assert_close(rgb[2], .25 * T + 2 * R, 0, 1e-12);
-	teardown(&f);
+	trender_teardown(&f);
 }
 
 /* ---- spotlight ------------------------------------------------------------ */
@@ -520,17 +487,17 @@ test_spotlight(void **state)
 	static const double xs[] = { 0, 0.5, 1.0, 1.2, 2 };
 	double L = 5e6, r = 1e-3, A = NUM_PI * r * r, flen = 2, rgb[3];
 	double half = 20 * NUM_DEGREE;
-	fixture f;
+	trender f;
 	size_t i;
 
 	(void)state;
-	setup(&f,
+	trender_setup(&f,
 		"void spotlight spot 0 0 7 5e6 5e6 5e6 40 0 0 -2\n"
 		"spot ring lamp 0 0 8 0 0 3 0 0 -1 0 0.001\n"
 		"void spotlight wide 0 0 7 10 10 10 90 1 0 -1\n"
 		"wide polygon panel 0 0 12 5 -1 3 5 1 3 7 1 3 7 -1 3\n"
 		"void plastic grey 0 0 5 .5 .5 .5 0 0\n"
-		"grey polygon floor 0 0 12 -4 -4 0 4 -4 0 4 4 0 -4 4 0\n");
+		"grey polygon floor 0 0 12 -4 -4 0 4 -4 0 4 4 0 -4 4 0\n", NULL);
 	for (i = 0; i < sizeof xs / sizeof xs[0]; i++) {
 		double d = sqrt(xs[i] * xs[i] + 9), c = 3 / d;
 		double E = atan(xs[i] / 3) < half ?
@@ -546,7 +513,7 @@ test_spotlight(void **state)
 	assert_close(rgb[1], 10, 0, 1e-12);
 	ray(&f, v3(6, 0, 2), v3(0, 0, 1), 0, rgb);
 	assert_close(rgb[1], 0, 1e-15, 0);
-	teardown(&f);
+	trender_teardown(&f);
 	refused("void spotlight s 0 0 7 1 1 1 0 0 0 -1\n", 1, "cone angle");
 	refused("void spotlight s 0 0 7 1 1 1 30 0 0 0\n", 1, "aim vector");
 }
@@ -565,10 +532,10 @@ test_illum(void **state)
 {
 	double A = 1e-4, L = 1e4, h = 2, rgb[3], T, R;
 	double half = 0.25 * NUM_DEGREE, omega = 2 * NUM_PI * (1 - cos(half));
-	fixture f;
+	trender f;
 
 	(void)state;
-	setup(&f,
+	trender_setup(&f,
 		"void glow back 0 0 4 3 3 3 0\n"
 		"back polygon above 0 0 12 -50 -50 5 -50 50 5 50 50 5 50 -50 5\n"
 		"void illum win 0 0 3 1e4 1e4 1e4\n"
@@ -579,7 +546,7 @@ test_illum(void **state)
 		"win2 polygon w2 0 0 12 2.995 -.005 2 2.995 .005 2 3.005 .005 2 "
 		"3.005 -.005 2\n"
 		"void plastic grey 0 0 5 .5 .5 .5 0 0\n"
-		"grey polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n");
+		"grey polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n", NULL);
 	/* the floor under the windows: both light it (the other one at a
 	 * slant, 3 away: E = L A cos^2 / d^2 with cos = h / d) */
 	ray(&f, v3(0, 0, 1), v3(0, 0, -1), 0, rgb);
@@ -597,10 +564,10 @@ test_illum(void **state)
 		ray(&f, v3(3, 0, 1), v3(0, 0, 1), 0, rgb);
 		assert_close(rgb[0], 3 * T + R * fl[0], 0, 1e-9);
 	}
-	teardown(&f);
+	trender_teardown(&f);
 	/* a sun's shadow rays pass a void illum and meet a glass one (dark
 	 * illums, so that only the sun lights the floor) */
-	setup(&f,
+	trender_setup(&f,
 		"void light sun 0 0 3 1000 1000 1000\n"
 		"sun source s 0 0 4 0 0 1 0.5\n"
 		"void illum win 0 0 3 0 0 0\n"
@@ -609,12 +576,12 @@ test_illum(void **state)
 		"void illum win2 1 clear 0 3 0 0 0\n"
 		"win2 polygon w2 0 0 12 2 -1 1 2 1 1 4 1 1 4 -1 1\n"
 		"void plastic grey 0 0 5 .5 .5 .5 0 0\n"
-		"grey polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n");
+		"grey polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n", NULL);
 	ray(&f, v3(0, 0, .5), v3(0, 0.01, -1), 0, rgb);
 	assert_close(rgb[0], .5 / NUM_PI * 1000 * omega, 0, 1e-9);
 	ray(&f, v3(3, 0, .5), v3(0, 0.01, -1), 0, rgb);
 	assert_close(rgb[0], .5 / NUM_PI * 1000 * omega * T, 0, 1e-9);
-	teardown(&f);
+	trender_teardown(&f);
 	refused("void illum i 1 nothing 0 3 1 1 1\n", 1, "no modifier 'nothing'");
 }
 
@@ -632,11 +599,11 @@ test_mixfunc(void **state)
 	double half = 0.25 * NUM_DEGREE, omega = 2 * NUM_PI * (1 - cos(half));
 	double E = 1000 * omega, rgb[3];
 	static const double xs[] = { -0.5, 0.25, 0.6, 1.5 };
-	fixture f;
+	trender f;
 	size_t i;
 
 	(void)state;
-	setup(&f,
+	trender_setup(&f,
 		"void light sun 0 0 3 1000 1000 1000\n"
 		"sun source s 0 0 4 0 0 1 0.5\n"
 		"void plastic red 0 0 5 .7 .1 .1 0 0\n"
@@ -649,7 +616,7 @@ test_mixfunc(void **state)
 		"pmix plastic grey 0 0 5 .6 .6 .6 0 0\n"
 		"grey polygon floor2 0 0 12 5 -3 0 9 -3 0 9 3 0 5 3 0\n"
 		"void mixfunc holes 4 void red .4 . 0 0\n"
-		"holes polygon roof 0 0 12 5 -1 1 7 -1 1 7 1 1 5 1 1\n");
+		"holes polygon roof 0 0 12 5 -1 1 7 -1 1 7 1 1 5 1 1\n", NULL);
 	for (i = 0; i < sizeof xs / sizeof xs[0]; i++) {
 		double k = xs[i] < 0 ? 0 : xs[i] > 1 ? 1 : xs[i];
 
@@ -662,7 +629,7 @@ test_mixfunc(void **state)
 	assert_close(rgb[1], .6 * (.3 * .5 + .7 * 1) * E / NUM_PI, 0, 1e-9);
 	ray(&f, v3(6, 0, .5), v3(0, 0.001, -1), 0, rgb);
 	assert_close(rgb[0], .6 * (.3 + .7 * .2) * E / NUM_PI * .4, 0, 1e-9);
-	teardown(&f);
+	trender_teardown(&f);
 	refused("void mixfunc m 4 a void .5 .\n0\n0\n", 1, "no modifier 'a'");
 	refused("void texfunc t 4 0 0 0 . 0 0\nvoid plastic p 0 0 5 1 1 1 0 0\n"
 		"t mixfunc m 4 p void .5 . 0 0\n", 3, "takes no modifier");
@@ -722,7 +689,7 @@ test_data_patterns(void **state)
 	double rgb[3], E = floor_value(1), b = .6;
 	char text[2048];
 	render_opts o;
-	fixture f;
+	trender f;
 
 	(void)state;
 	strcpy(data_dir, "/tmp/test_scenetypesXXXXXX");
@@ -744,7 +711,7 @@ test_data_patterns(void **state)
 		"tint plastic floorm 0 0 5 1 1 1 0 0\n"
 		"floorm polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n",
 		sin(45 * NUM_DEGREE), cos(45 * NUM_DEGREE));
-	setup_opts(&f, text, &o);
+	trender_setup(&f, text, &o);
 	{
 		/* x = 1 (grid index 0.5), y = 1.75 (halfway 1 .. 2.5) */
 		double tx = 0.5, ty = 0.5, want = 0;
@@ -765,7 +732,7 @@ test_data_patterns(void **state)
 		assert_close(rgb[2], b * (c0 * v[1][0] + c1 * v[2][0]) * E, 0,
 			1e-9);
 	}
-	teardown(&f);
+	trender_teardown(&f);
 
 	/* colorpict: a 3 x 2 picture; the shorter side runs 0 .. 1 (up),
 	 * the longer 0 .. 1.5 (across), pixel centres at the grid points */
@@ -780,7 +747,7 @@ test_data_patterns(void **state)
 			im.rgb[k] = (float)(0.125 * (k + 1));
 		snprintf(path, sizeof path, "%s/p.hdr", data_dir);
 		assert_int_equal(img_write(path, &im, NULL, &e), ERR_OK);
-		setup_opts(&f,
+		trender_setup(&f,
 			"void light sun 0 0 3 1000 1000 1000\n"
 			"sun source s 0 0 4 .70710678118654752 0 .70710678118654752 "
 			"0.5\n"
@@ -799,7 +766,7 @@ test_data_patterns(void **state)
 		/* gg doubles its own channel */
 		assert_close(rgb[1], ((double)im.rgb[13] + (double)im.rgb[16]) *
 			E, 0, 1e-2);
-		teardown(&f);
+		trender_teardown(&f);
 		img_free(&im);
 		remove_file("p.hdr");
 	}
